@@ -171,7 +171,8 @@ scenario_handle scenario_from_toml(const std::string& text, const std::string& n
 // Runs
 
 // One column per numeric CSV column (io::trajectory_csv, SI header), in its order; `mach` and
-// `event` are handled apart.
+// `event` are handled apart, and `altitude_kind` (one word for the whole run) is the result's
+// summary field of that name.
 struct column {
   const char* name;
   double (*get)(const trajectory_sample&);
@@ -200,6 +201,7 @@ const column k_columns[] = {
     {"cl", [](const trajectory_sample& s) { return s.lift_coefficient; }},
     {"cd", [](const trajectory_sample& s) { return s.drag_coefficient; }},
     {"bank_deg", [](const trajectory_sample& s) { return s.bank_rad * to_deg; }},
+    {"parachute_drag_area_m2", [](const trajectory_sample& s) { return s.parachute_drag_area_m2; }},
 };
 
 // A finished run: the core's result, its scenario, and the Python views made once.

@@ -104,7 +104,9 @@ def read_table(path):
         return Table(path, columns, [""] * len(rows), legacy=True)
     reader = csv.reader(io.StringIO(text))
     header = [h.strip() for h in next(reader)]
-    values = {h: [] for h in header if h != "event"}
+    # Text columns: the events at a row, and what the altitudes are (geodetic or spherical).
+    text_columns = ("event", "altitude_kind")
+    values = {h: [] for h in header if h not in text_columns}
     events = []
     for n, row in enumerate(reader, 2):
         if not row:
@@ -114,6 +116,8 @@ def read_table(path):
         for h, v in zip(header, row):
             if h == "event":
                 events.append(v)
+            elif h == "altitude_kind":
+                continue
             else:
                 values[h].append(_number(v, path, n, h))
     if not events:

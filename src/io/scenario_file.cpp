@@ -21,14 +21,18 @@
 #include <vector>
 
 #include "core/atmosphere/density_factor.hpp"
+#include "core/entry/ellipsoid.hpp"
+#include "core/entry/frames.hpp"
 #include "core/error.hpp"
 #include "core/orbit/deorbit.hpp"
 #include "core/units.hpp"
 #include "io/aero_table_csv.hpp"
 #include "io/atmosphere_factory.hpp"
+#include "io/design_inputs.hpp"
 #include "io/diagnostics.hpp"
 #include "io/dispersion_file.hpp"
 #include "io/quantity.hpp"
+#include "io/utc_time.hpp"
 
 namespace reentry::io {
 namespace {
@@ -41,16 +45,19 @@ namespace {
 struct table_schema {
   std::string_view name;
   std::vector<std::string_view> keys;
-  bool open = false;  // any key is accepted (its contents are read by a later stage)
+  bool open = false;   // any key is accepted (its contents are read by a later stage)
+  bool array = false;  // an array of tables, [[name]], one table per item (or one [name])
 };
 
 const std::vector<table_schema>& schema() {
   static const std::vector<table_schema> tables = {
       {"planet",
        {"constants", "radius", "gravitational_parameter", "j2", "rotation_rate", "standard_gravity",
-        "gravity", "rotation"}},
+        "gravity", "rotation", "shape", "flattening", "altitude_kind"}},
       {"orbit", {"apogee", "perigee"}},
-      {"entry", {"altitude", "flight_path_angle", "velocity", "heading", "latitude", "longitude"}},
+      {"entry",
+       {"altitude", "radius", "geodetic_altitude", "flight_path_angle", "velocity", "heading",
+        "latitude", "geodetic_latitude", "longitude", "frame", "time"}},
       {"vehicle", {"mass", "reference_area", "nose_radius", "ballistic_coefficient"}},
       {"aerodynamics",
        {"lift_coefficient", "drag_coefficient", "lift_to_drag", "bank_angle", "table", "key",
@@ -61,6 +68,14 @@ const std::vector<table_schema>& schema() {
       {"stop", {"altitude", "time"}},
       {"events", {"interface_altitude", "coast", "mach"}},
       {"output", {"step"}},
+      {"parachute",
+       {"name", "drag_area", "drag_coefficient", "diameter", "deploy_mach",
+        "deploy_dynamic_pressure", "deploy_altitude", "deploy_time", "inflation_time",
+        "inflation_exponent", "release_at_next"},
+       false,
+       true},
+      {"landing", {"elevation", "stopping_distance"}},
+      {"requirements", {"max_load"}},
       // Monte Carlo dispersions: accepted and kept in the TOML, read by the montecarlo command.
       {"dispersions", {}, true},
   };
@@ -323,6 +338,9 @@ class section {
       : m_context(&c),
         m_name(name),
         m_table(name.empty() ? &c.root : c.root.get_as<toml::table>(name)) {}
+  // One table of an array of tables, labelled e.g. "[[parachute]] 2".
+  section(const context& c, std::string_view name, const toml::table* table, std::string label)
+      : m_context(&c), m_name(name), m_table(table), m_label(std::move(label)) {}
 
   [[nodiscard]] bool present() const { return m_table != nullptr; }
   [[nodiscard]] const toml::node* get(std::string_view key) const {
@@ -343,8 +361,9 @@ class section {
       return {.file = m_context->file,
               .line = {},
               .key = with_value ? it->second : "--set " + dotted(key)};
-    std::string label =
-        m_name.empty() ? render_key(key) : fmt::format("[{}] {}", m_name, render_key(key));
+    std::string label = m_name.empty()    ? render_key(key)
+                        : m_label.empty() ? fmt::format("[{}] {}", m_name, render_key(key))
+                                          : fmt::format("{} {}", m_label, render_key(key));
     const toml::node* node = get(key);
     if (!node)
       return {.file = m_context->file, .line = {}, .key = label};
@@ -369,7 +388,7 @@ class section {
   [[nodiscard]] source_location where_table() const {
     source_location at{.file = m_context->file, .line = {}, .key = ""};
     if (!m_name.empty())
-      at.key = fmt::format("[{}]", m_name);
+      at.key = m_label.empty() ? fmt::format("[{}]", m_name) : m_label;
     if (m_table && !m_name.empty())
       at.line = line_of(m_table->source());
     return at;
@@ -495,6 +514,7 @@ class section {
   const context* m_context;
   std::string m_name;
   const toml::table* m_table;
+  std::string m_label;
 };
 
 // ---------------------------------------------------------------------------------------------
@@ -579,6 +599,11 @@ void apply_override(context& c, const override_setting& o) {
       unknown_table(at, table_name);
     if (!takes_key(*table, key))
       unknown_key(at, *table, key);
+    if (table->array) {
+      throw located_error(at, fmt::format("--set cannot reach the [[{}]] tables (one per item); "
+                                          "edit the scenario file",
+                                          table_name));
+    }
     toml::node* existing = c.root.get(table_name);
     if (!existing) {
       c.root.insert(table_name, toml::table{});
@@ -591,6 +616,25 @@ void apply_override(context& c, const override_setting& o) {
     }
   }
   value.visit([&](auto& v) { target->insert_or_assign(key, std::move(v)); });
+  // Keys that say the same thing in other words (the entry point's height, its latitude): the
+  // override replaces whichever the file gave, so --set entry.altitude=125km works on a file that
+  // gives a radius. Two overrides of one group contradict each other.
+  static const std::vector<std::vector<std::string_view>> same_meaning = {
+      {"entry.altitude", "entry.radius", "entry.geodetic_altitude"},
+      {"entry.latitude", "entry.geodetic_latitude"}};
+  for (const auto& group : same_meaning) {
+    if (std::find(group.begin(), group.end(), o.key) == group.end())
+      continue;
+    for (std::string_view other : group) {
+      if (other == o.key)
+        continue;
+      if (const auto it = c.overridden.find(other); it != c.overridden.end()) {
+        throw located_error(
+            at, fmt::format("{} gives the same as {}; give one of them", option, it->second));
+      }
+      target->erase(other.substr(other.find('.') + 1));
+    }
+  }
   c.overridden[o.key] = option;
 }
 
@@ -613,6 +657,23 @@ void check_schema(const context& c) {
         unknown_table(at, key);
       unknown_top_level_key(at, key);
     }
+    const auto check_keys = [&](const toml::table& contents, const std::string& label) {
+      for (auto&& [inner_key, inner] : contents) {
+        (void)inner;
+        if (!takes_key(*table, inner_key.str())) {
+          unknown_key({.file = c.file,
+                       .line = line_of(inner_key.source()),
+                       .key = fmt::format("{} {}", label, render_key(inner_key.str()))},
+                      *table, inner_key.str());
+        }
+      }
+    };
+    if (table->array && node.is_array_of_tables()) {
+      const toml::array& items = *node.as_array();
+      for (std::size_t i = 0; i < items.size(); ++i)
+        check_keys(*items[i].as_table(), fmt::format("[[{}]] {}", key, i + 1));
+      continue;
+    }
     const auto* contents = node.as_table();
     if (!contents) {
       const bool array_of_tables = node.is_array_of_tables();
@@ -625,15 +686,7 @@ void check_schema(const context& c) {
     }
     if (table->open)
       continue;
-    for (auto&& [inner_key, inner] : *contents) {
-      (void)inner;
-      if (!takes_key(*table, inner_key.str())) {
-        unknown_key({.file = c.file,
-                     .line = line_of(inner_key.source()),
-                     .key = fmt::format("[{}] {}", key, render_key(inner_key.str()))},
-                    *table, inner_key.str());
-      }
-    }
+    check_keys(*contents, fmt::format("[{}]", key));
   }
 }
 
@@ -677,6 +730,22 @@ void read_planet(const context& c, planet_settings& p) {
         *g == to_string(gravity_model::j2) ? gravity_model::j2 : gravity_model::inverse_square;
   if (const auto rotation = t.boolean("rotation"))
     p.rotation = *rotation;
+  if (const auto f = t.number("flattening", "0.0033528106647474805")) {
+    if (*f < 0.0 || *f >= 0.1)
+      t.fail("flattening", "flattening must be within [0, 0.1) (WGS 84: 1/298.257223563)");
+    p.constants.flattening = *f;
+  }
+  if (const auto shape = t.choice("shape", {"sphere", "ellipsoid"}))
+    p.shape = *shape == "ellipsoid" ? planet_shape::ellipsoid : planet_shape::sphere;
+  p.altitude =
+      p.shape == planet_shape::ellipsoid ? altitude_kind::geodetic : altitude_kind::spherical;
+  if (const auto kind = t.choice("altitude_kind", {"geodetic", "spherical"})) {
+    if (*kind == "geodetic" && p.shape == planet_shape::sphere) {
+      t.fail("altitude_kind",
+             "geodetic altitudes need the ellipsoid: add shape = \"ellipsoid\" to [planet]");
+    }
+    p.altitude = *kind == "geodetic" ? altitude_kind::geodetic : altitude_kind::spherical;
+  }
 }
 
 void read_orbit(const context& c, scenario& s) {
@@ -698,13 +767,79 @@ void read_orbit(const context& c, scenario& s) {
   s.orbit = o;
 }
 
+// The entry point from whichever of altitude (the run's kind), radius (geocentric) or
+// geodetic_altitude, and latitude (geocentric) or geodetic_latitude, the file gives: converted to
+// the altitude in the run's kind and the geocentric latitude the engine uses.
+void read_entry_point(const section& t, scenario& s) {
+  entry_settings& e = s.entry;
+  std::vector<std::string_view> given;
+  for (std::string_view key : {"altitude", "radius", "geodetic_altitude"}) {
+    if (t.has(key))
+      given.push_back(key);
+  }
+  if (given.empty()) {
+    t.require("altitude",
+              "a length with its unit, e.g. \"350000 ft\"; or radius (geocentric) or "
+              "geodetic_altitude");
+  }
+  if (given.size() > 1) {
+    t.fail(given[1],
+           fmt::format("give one of altitude, radius and geodetic_altitude, not {} and {}",
+                       given[0], given[1]));
+  }
+  if (t.has("latitude") && t.has("geodetic_latitude"))
+    t.fail("geodetic_latitude", "give latitude (geocentric) or geodetic_latitude, not both");
+  const ellipsoid shape{s.planet.constants.radius_m, s.planet.constants.flattening};
+  const bool geodetic_run = s.planet.altitude == altitude_kind::geodetic;
+  const std::string_view height_key = given.front();
+  const double height = *t.quantity(height_key, dimensions::length, "350000 ft");
+  if (height_key == "radius" && height <= 0.0)
+    t.fail("radius", "radius must be positive (the distance from the planet's centre)");
+  std::string_view latitude_key = t.has("geodetic_latitude") ? "geodetic_latitude" : "latitude";
+  double latitude = 0.0;
+  if (const auto lat = t.quantity(latitude_key, dimensions::angle, "28.5 deg")) {
+    if (beyond(*lat, 90.0))
+      t.fail(latitude_key, fmt::format("{} must be within [-90, 90] deg", latitude_key));
+    latitude = *lat;
+  }
+  if (const auto lon = t.quantity("longitude", dimensions::angle, "-80.6 deg")) {
+    if (beyond(*lon, 360.0))
+      t.fail("longitude", "longitude must be within [-360, 360] deg");
+    e.longitude_rad = *lon;
+  }
+  // Where the point is, in the Earth-fixed frame (longitude 0 here: it turns nothing below).
+  vec3 point;
+  const bool height_geodetic =
+      height_key == "geodetic_altitude" || (height_key == "altitude" && geodetic_run);
+  if (latitude_key == "geodetic_latitude") {
+    const double h = height_key == "radius" ? geodetic_altitude_at_radius(latitude, height, shape)
+                     : height_geodetic      ? height
+                                            : geodetic_altitude_at_radius(
+                                                  latitude, shape.equatorial_radius_m + height, shape);
+    point = geodetic_to_cartesian({latitude, 0.0, h}, shape);
+  } else {
+    const vec3 up = local_axes_at(latitude, 0.0).up;
+    const double radius = height_key == "radius" ? height
+                          : height_geodetic      ? radius_at_geodetic_altitude(up, height, shape)
+                                                 : shape.equatorial_radius_m + height;
+    point = up * radius;
+  }
+  e.latitude_rad = std::atan2(point.z, std::hypot(point.x, point.y));
+  e.altitude_m =
+      geodetic_run ? geodetic_altitude(point, shape) : norm(point) - shape.equatorial_radius_m;
+  if (e.altitude_m <= 0.0) {
+    t.fail(height_key, fmt::format("the entry point is {} ({} altitude); it must be above the "
+                                   "surface",
+                                   format_si(e.altitude_m, "m"), to_string(s.planet.altitude)));
+  }
+}
+
 void read_entry(const context& c, scenario& s) {
   const section t(c, "entry");
   entry_settings& e = s.entry;
-  t.require("altitude", "a length with its unit, e.g. \"350000 ft\"");
+  read_entry_point(t, s);
   t.require("flight_path_angle",
             "an angle with its unit, negative below the horizon, e.g. \"-1.5 deg\"");
-  e.altitude_m = *t.quantity("altitude", dimensions::length, "350000 ft");
   e.flight_path_angle_rad = *t.quantity("flight_path_angle", dimensions::angle, "-1.5 deg");
   if (beyond(e.flight_path_angle_rad, 90.0)) {
     t.fail("flight_path_angle",
@@ -725,15 +860,34 @@ void read_entry(const context& c, scenario& s) {
       t.fail("heading", "heading must be within [-360, 360] deg (from north, clockwise)");
     e.heading_rad = *h;
   }
-  if (const auto lat = t.quantity("latitude", dimensions::angle, "28.5 deg")) {
-    if (beyond(*lat, 90.0))
-      t.fail("latitude", "latitude must be within [-90, 90] deg");
-    e.latitude_rad = *lat;
+  if (const auto frame = t.choice("frame", {"inertial", "relative"})) {
+    e.frame = *frame == "relative" ? velocity_frame::relative : velocity_frame::inertial;
+    if (e.frame == velocity_frame::relative && s.orbit) {
+      t.fail("frame",
+             "from an [orbit] the deorbit burn gives the inertial entry velocity; frame = "
+             "\"relative\" is for an entry state given in full (no [orbit])");
+    }
   }
-  if (const auto lon = t.quantity("longitude", dimensions::angle, "-80.6 deg")) {
-    if (beyond(*lon, 360.0))
-      t.fail("longitude", "longitude must be within [-360, 360] deg");
-    e.longitude_rad = *lon;
+  if (const toml::node* node = t.get("time")) {
+    // A TOML date-time (time = 2006-01-15T09:56:40.855Z) or the same as a string.
+    std::optional<toml::date_time> when;
+    if (const auto* dt = node->as_date_time()) {
+      when = dt->get();
+    } else if (const auto* text = node->as_string()) {
+      try {
+        const toml::table parsed = toml::parse("t = " + text->get());
+        if (const auto* dt = parsed.get_as<toml::date_time>("t"))
+          when = dt->get();
+      } catch (const toml::parse_error&) {
+        // Not a date-time: refused below.
+      }
+    }
+    const std::optional<double> seconds = when ? unix_seconds(*when) : std::nullopt;
+    if (!seconds) {
+      t.fail("time",
+             "expected the UTC time of entry with its offset, e.g. 2006-01-15T09:56:40.855Z");
+    }
+    e.epoch_unix_s = seconds;
   }
 }
 
@@ -1003,6 +1157,149 @@ void read_output(const context& c, output_settings& o) {
   }
 }
 
+void read_parachute(const section& t, std::size_t index, parachute_settings& p) {
+  p.name = t.text("name", "main").value_or(fmt::format("parachute{}", index + 1));
+  if (p.name.empty() || !is_bare_key(p.name))
+    t.fail("name",
+           "a name of letters, digits, '_' and '-', e.g. \"drogue\" (events are "
+           "deploy_<name>)");
+  const bool by_area = t.has("drag_area");
+  if (by_area && (t.has("drag_coefficient") || t.has("diameter"))) {
+    t.fail(t.has("drag_coefficient") ? "drag_coefficient" : "diameter",
+           "give drag_area (CD S), or drag_coefficient and diameter, not both");
+  }
+  if (by_area) {
+    p.drag_area_m2 = *t.quantity("drag_area", dimensions::area, "2.5 m2");
+  } else {
+    if (!t.has("drag_coefficient") && !t.has("diameter")) {
+      t.require("drag_area",
+                "the canopy's drag area CD S, e.g. \"2.5 m2\"; or drag_coefficient and diameter");
+    }
+    t.require("diameter", "the canopy's nominal diameter, e.g. \"2 m\", with drag_coefficient");
+    t.require("drag_coefficient", "a number, e.g. 0.8, with diameter");
+    const double cd = *t.number("drag_coefficient", "0.8");
+    const double d = *t.quantity("diameter", dimensions::length, "2 m");
+    if (cd <= 0.0)
+      t.fail("drag_coefficient", "drag_coefficient must be positive");
+    if (d <= 0.0)
+      t.fail("diameter", "diameter must be positive");
+    p.drag_area_m2 = cd * 3.14159265358979323846 * d * d / 4.0;
+  }
+  if (p.drag_area_m2 <= 0.0)
+    t.fail("drag_area", "drag_area must be positive");
+
+  struct trigger_key {
+    std::string_view key;
+    deploy_trigger trigger;
+  };
+  constexpr trigger_key triggers[] = {{"deploy_mach", deploy_trigger::mach},
+                                      {"deploy_dynamic_pressure", deploy_trigger::dynamic_pressure},
+                                      {"deploy_altitude", deploy_trigger::altitude},
+                                      {"deploy_time", deploy_trigger::time}};
+  std::vector<std::string_view> given;
+  for (const trigger_key& k : triggers) {
+    if (t.has(k.key)) {
+      given.push_back(k.key);
+      p.trigger = k.trigger;
+    }
+  }
+  if (given.empty()) {
+    t.require("deploy_altitude",
+              "what opens the canopy: one of deploy_mach (e.g. 1.5), deploy_dynamic_pressure "
+              "(\"3 kPa\"), deploy_altitude (\"3 km\") or deploy_time (\"300 s\", after entry)");
+  }
+  if (given.size() > 1) {
+    t.fail(given[1],
+           fmt::format("give one deployment condition, not {} and {}", given[0], given[1]));
+  }
+  switch (p.trigger) {
+    case deploy_trigger::mach:
+      p.trigger_level = *t.number("deploy_mach", "1.5");
+      if (p.trigger_level <= 0.0)
+        t.fail("deploy_mach", "deploy_mach must be positive");
+      break;
+    case deploy_trigger::dynamic_pressure:
+      p.trigger_level = *t.quantity("deploy_dynamic_pressure", dimensions::pressure, "3 kPa");
+      if (p.trigger_level <= 0.0)
+        t.fail("deploy_dynamic_pressure", "deploy_dynamic_pressure must be positive");
+      break;
+    case deploy_trigger::altitude:
+      p.trigger_level = *t.quantity("deploy_altitude", dimensions::length, "3 km");
+      break;
+    case deploy_trigger::time:
+      p.trigger_level = *t.quantity("deploy_time", dimensions::time, "300 s");
+      if (p.trigger_level <= 0.0)
+        t.fail("deploy_time", "deploy_time must be positive (seconds after entry)");
+      break;
+  }
+  if (const auto ti = t.quantity("inflation_time", dimensions::time, "1.5 s")) {
+    if (*ti < 0.0)
+      t.fail("inflation_time", "inflation_time must not be negative");
+    p.inflation_time_s = *ti;
+  }
+  if (const auto n = t.number("inflation_exponent", "2")) {
+    if (*n <= 0.0 || *n > 10.0)
+      t.fail("inflation_exponent", "inflation_exponent must be within (0, 10]");
+    p.inflation_exponent = *n;
+  }
+  if (const auto release = t.boolean("release_at_next"))
+    p.release_at_next = *release;
+}
+
+void read_parachutes(const context& c, scenario& s) {
+  const toml::node* node = c.root.get("parachute");
+  if (!node)
+    return;
+  std::vector<const toml::table*> tables;
+  if (const auto* one = node->as_table()) {
+    tables.push_back(one);
+  } else {
+    for (const toml::node& item : *node->as_array())
+      tables.push_back(item.as_table());
+  }
+  for (std::size_t i = 0; i < tables.size(); ++i) {
+    const section t(c, "parachute", tables[i],
+                    tables.size() == 1 && node->is_table()
+                        ? "[parachute]"
+                        : fmt::format("[[parachute]] {}", i + 1));
+    parachute_settings p;
+    read_parachute(t, i, p);
+    for (const parachute_settings& earlier : s.parachutes) {
+      if (earlier.name == p.name)
+        t.fail("name", fmt::format("a second parachute named \"{}\"; names must differ", p.name));
+    }
+    s.parachutes.push_back(std::move(p));
+  }
+}
+
+void read_landing(const context& c, landing_settings& l) {
+  const section t(c, "landing");
+  l.elevation_m = t.quantity_or("elevation", dimensions::length, "1300 m", l.elevation_m);
+  if (const auto d = t.quantity("stopping_distance", dimensions::length, "0.3 m")) {
+    if (*d <= 0.0)
+      t.fail("stopping_distance", "stopping_distance must be positive");
+    l.stopping_distance_m = *d;
+  }
+}
+
+void read_requirements(const context& c, requirement_settings& r) {
+  const section t(c, "requirements");
+  const toml::node* node = t.get("max_load");
+  if (!node)
+    return;
+  if (const auto* text = node->as_string()) {
+    try {
+      r.max_load_g = parse_load_limit_g(text->get(), "max_load =");
+    } catch (const input_error& e) {
+      t.fail("max_load", e.what());
+    }
+    return;
+  }
+  r.max_load_g = section::number_of(*node, "\"4 g\"", [&] { return t.where("max_load"); });
+  if (*r.max_load_g <= 0.0)
+    t.fail("max_load", "max_load must be greater than 0 g");
+}
+
 // Checks that involve more than one table.
 void validate_across_tables(const context& c, const scenario& s) {
   const section entry(c, "entry");
@@ -1041,12 +1338,13 @@ void validate_across_tables(const context& c, const scenario& s) {
     }
     // The deorbit burn has to exist; finding out now gives a located message.
     try {
-      (void)solve_deorbit({.apogee_altitude_m = s.orbit->apogee_altitude_m,
-                           .perigee_altitude_m = s.orbit->perigee_altitude_m,
-                           .entry_altitude_m = s.entry.altitude_m,
-                           .entry_flight_path_angle_rad = s.entry.flight_path_angle_rad,
-                           .forced_entry_velocity_m_s = s.entry.velocity_m_s},
-                          s.planet.constants);
+      (void)solve_deorbit(
+          {.apogee_altitude_m = s.orbit->apogee_altitude_m,
+           .perigee_altitude_m = s.orbit->perigee_altitude_m,
+           .entry_altitude_m = norm(entry_position_m(s)) - s.planet.constants.radius_m,
+           .entry_flight_path_angle_rad = s.entry.flight_path_angle_rad,
+           .forced_entry_velocity_m_s = s.entry.velocity_m_s},
+          s.planet.constants);
     } catch (const input_error& e) {
       section(c, "orbit")
           .fail_table(fmt::format("no deorbit burn reaches the entry: {}", e.what()));
@@ -1078,6 +1376,51 @@ void validate_across_tables(const context& c, const scenario& s) {
     aero.fail("key", no_sound("an aerodynamic table keyed by Mach"));
   if (!s.events.mach_thresholds.empty() && !has_speed_of_sound())
     events.fail("mach", no_sound("a Mach event"));
+
+  const toml::node* chutes = c.root.get("parachute");
+  for (std::size_t i = 0; i < s.parachutes.size(); ++i) {
+    const toml::table* table =
+        chutes->is_table() ? chutes->as_table() : (*chutes->as_array())[i].as_table();
+    const section chute(
+        c, "parachute", table,
+        chutes->is_table() ? "[parachute]" : fmt::format("[[parachute]] {}", i + 1));
+    if (s.parachutes[i].trigger == deploy_trigger::mach && !has_speed_of_sound())
+      chute.fail("deploy_mach", no_sound("a deployment on Mach"));
+    if (s.parachutes[i].trigger == deploy_trigger::altitude &&
+        s.parachutes[i].trigger_level >= s.entry.altitude_m) {
+      chute.fail("deploy_altitude", fmt::format("deploy_altitude must be below the entry ({})",
+                                                format_si(s.entry.altitude_m, "m")));
+    }
+  }
+  const section landing(c, "landing");
+  if (s.landing.elevation_m >= s.entry.altitude_m) {
+    landing.fail("elevation", fmt::format("the ground must be below the entry ({})",
+                                          format_si(s.entry.altitude_m, "m")));
+  }
+  if (s.integrator.method == integration_method::taylor_density) {
+    const section integrator(c, "integrator");
+    const auto refuse = [&](const std::string& what) {
+      integrator.fail("method",
+                      fmt::format("the thesis's taylor_density method has no {}; use dopri5 or "
+                                  "dop853",
+                                  what));
+    };
+    // Parachutes that open below where the run stops are never reached (the thesis's cases stop
+    // at 10,000 ft): those are allowed, so an example with a recovery system still runs the
+    // thesis's way.
+    for (const parachute_settings& p : s.parachutes) {
+      if (p.trigger != deploy_trigger::altitude || p.trigger_level >= s.stop.altitude_m) {
+        refuse(
+            fmt::format("parachutes (\"{}\" would open before the stop altitude, {}); set "
+                        "[stop] altitude above its deployment",
+                        p.name, format_si(s.stop.altitude_m, "m")));
+      }
+    }
+    if (s.planet.shape == planet_shape::ellipsoid)
+      refuse("ellipsoid (it flies over a sphere)");
+    if (s.entry.frame == velocity_frame::relative)
+      refuse("Earth-relative entry state (it flies over a non-rotating Earth)");
+  }
 }
 
 std::string file_stem(const std::string& file_name) {
@@ -1098,6 +1441,9 @@ scenario build(const context& c) {
   read_integrator(c, s.integrator);
   read_events(c, s.events);
   read_output(c, s.output);
+  read_parachutes(c, s);
+  read_landing(c, s.landing);
+  read_requirements(c, s.requirements);
   validate_across_tables(c, s);
   (void)parse_dispersions(c.root, c.file, s);  // checked here; montecarlo reads them
   return s;

@@ -6,6 +6,7 @@
 #include <map>
 
 #include "core/units.hpp"
+#include "io/utc_time.hpp"
 
 namespace reentry::io {
 namespace {
@@ -21,14 +22,17 @@ struct column_units {
   double density_factor;
   const char* pressure;
   double pressure_factor;
+  const char* area;
+  double area_factor;
 };
 
 column_units units_for(bool english) {
   if (english) {
     return {"ft",       units::ft,           "ft_s",    units::ft,
-            "slug_ft3", units::slug_per_ft3, "lbf_ft2", units::lbf / units::ft2};
+            "slug_ft3", units::slug_per_ft3, "lbf_ft2", units::lbf / units::ft2,
+            "ft2",      units::ft2};
   }
-  return {"m", 1.0, "m_s", 1.0, "kg_m3", 1.0, "pa", 1.0};
+  return {"m", 1.0, "m_s", 1.0, "kg_m3", 1.0, "pa", 1.0, "m2", 1.0};
 }
 
 // Ten significant digits; -0 printed as 0 (a rounding of nothing, not a direction).
@@ -51,24 +55,26 @@ std::string trajectory_csv(const trajectory_result& r, bool english) {
       "inertial_flight_path_angle_deg,heading_deg,"
       "latitude_deg,longitude_deg,downrange_{0},crossrange_{0},density_{2},mach,"
       "dynamic_pressure_{3},load_g,load_thesis_g,heat_flux_w_m2,heat_load_j_m2,cl,cd,bank_deg,"
-      "event\n",
-      u.length, u.speed, u.density, u.pressure);
+      "parachute_drag_area_{4},altitude_kind,event\n",
+      u.length, u.speed, u.density, u.pressure, u.area);
+  const char* kind = to_string(r.altitude);
   for (const auto& s : r.samples) {
     std::string events;
     const auto [first, last] = event_at.equal_range(s.time_s);
     for (auto it = first; it != last; ++it)
       events += (events.empty() ? "" : ";") + it->second;
     out += fmt::format(
-        "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n", number(s.time_s),
-        number(s.altitude_m / u.length_factor), number(s.velocity_m_s / u.speed_factor),
-        number(s.relative_velocity_m_s / u.speed_factor), number(s.flight_path_angle_rad * to_deg),
-        number(s.inertial_flight_path_angle_rad * to_deg), number(s.heading_rad * to_deg),
-        number(s.latitude_rad * to_deg), number(s.longitude_rad * to_deg),
-        number(s.downrange_m / u.length_factor), number(s.crossrange_m / u.length_factor),
-        number(s.density_kg_m3 / u.density_factor), s.mach ? number(*s.mach) : std::string(),
-        number(s.dynamic_pressure_pa / u.pressure_factor), number(s.load_g),
-        number(s.load_thesis_g), number(s.heat_flux_w_m2), number(s.heat_load_j_m2),
-        number(s.lift_coefficient), number(s.drag_coefficient), number(s.bank_rad * to_deg),
+        "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n",
+        number(s.time_s), number(s.altitude_m / u.length_factor),
+        number(s.velocity_m_s / u.speed_factor), number(s.relative_velocity_m_s / u.speed_factor),
+        number(s.flight_path_angle_rad * to_deg), number(s.inertial_flight_path_angle_rad * to_deg),
+        number(s.heading_rad * to_deg), number(s.latitude_rad * to_deg),
+        number(s.longitude_rad * to_deg), number(s.downrange_m / u.length_factor),
+        number(s.crossrange_m / u.length_factor), number(s.density_kg_m3 / u.density_factor),
+        s.mach ? number(*s.mach) : std::string(), number(s.dynamic_pressure_pa / u.pressure_factor),
+        number(s.load_g), number(s.load_thesis_g), number(s.heat_flux_w_m2),
+        number(s.heat_load_j_m2), number(s.lift_coefficient), number(s.drag_coefficient),
+        number(s.bank_rad * to_deg), number(s.parachute_drag_area_m2 / u.area_factor), kind,
         events);
   }
   return out;
@@ -89,11 +95,20 @@ nlohmann::json summary_json(const trajectory_result& r, const scenario& s) {
   } else {
     j["delta_v_m_s"] = nullptr;
   }
+  j["altitude_kind"] = to_string(s.planet.altitude);
+  j["planet_shape"] = to_string(s.planet.shape);
+  j["entry_frame"] = to_string(s.entry.frame);
+  j["entry_time_utc"] = s.entry.epoch_unix_s ? json(format_utc(*s.entry.epoch_unix_s)) : json();
   j["entry_velocity_m_s"] = r.entry.velocity_m_s;
   j["entry_relative_velocity_m_s"] = r.entry.relative_velocity_m_s;
   j["entry_altitude_m"] = r.entry.altitude_m;
+  j["entry_radius_m"] = norm(entry_position_m(s));
   j["entry_flight_path_angle_deg"] = r.entry.inertial_flight_path_angle_rad * to_deg;
   j["entry_relative_flight_path_angle_deg"] = r.entry.flight_path_angle_rad * to_deg;
+  j["entry_heading_deg"] = r.entry.inertial_heading_rad * to_deg;
+  j["entry_relative_heading_deg"] = r.entry.heading_rad * to_deg;
+  j["entry_latitude_deg"] = r.entry.latitude_rad * to_deg;
+  j["entry_longitude_deg"] = r.entry.longitude_rad * to_deg;
   j["max_load_g"] = r.max_load.load_g;
   j["max_load_altitude_m"] = r.max_load.altitude_m;
   j["max_load_time_s"] = r.max_load.time_s;
@@ -113,6 +128,45 @@ nlohmann::json summary_json(const trajectory_result& r, const scenario& s) {
   j["end_longitude_deg"] = r.final_state.longitude_rad * to_deg;
   j["downrange_m"] = r.final_state.downrange_m;
   j["crossrange_m"] = r.final_state.crossrange_m;
+  const auto utc_at = [&](double t) {
+    return s.entry.epoch_unix_s ? json(format_utc(*s.entry.epoch_unix_s + t)) : json();
+  };
+  const auto or_null = [](const std::optional<double>& v) { return v ? json(*v) : json(); };
+  const std::optional<touchdown_state>& td = r.touchdown;
+  j["touchdown_velocity_m_s"] = td ? json(td->velocity_m_s) : json();
+  j["touchdown_vertical_velocity_m_s"] = td ? json(td->vertical_velocity_m_s) : json();
+  j["touchdown_time_s"] = td ? json(td->state.time_s) : json();
+  j["touchdown_time_utc"] = td ? utc_at(td->state.time_s) : json();
+  j["touchdown_latitude_deg"] = td ? json(td->state.latitude_rad * to_deg) : json();
+  j["touchdown_longitude_deg"] = td ? json(td->state.longitude_rad * to_deg) : json();
+  j["touchdown_impact_energy_j"] = td ? json(td->impact_energy_j) : json();
+  j["touchdown_terminal_velocity_m_s"] = td ? json(td->terminal_velocity_m_s) : json();
+  j["touchdown_load_g"] = td ? or_null(td->load_g) : json();
+  json chutes = json::array();
+  for (const parachute_event& p : r.parachutes) {
+    chutes.push_back({{"name", p.name},
+                      {"time_s", p.deployed.time_s},
+                      {"altitude_m", p.deployed.altitude_m},
+                      {"mach", p.deployed.mach ? json(*p.deployed.mach) : json()},
+                      {"dynamic_pressure_pa", p.deployed.dynamic_pressure_pa},
+                      {"relative_velocity_m_s", p.deployed.relative_velocity_m_s},
+                      {"peak_opening_load_g", p.peak_opening_load_g},
+                      {"peak_opening_load_time_s", p.peak_opening_load_time_s},
+                      {"inflated_time_s", p.inflated ? json(p.inflated->time_s) : json()}});
+  }
+  j["parachute_events"] = chutes;
+  if (const auto& q = r.requirement) {
+    const auto maybe = [](const std::optional<bool>& b) { return b ? json(*b) : json(); };
+    j["load_requirement"] = {{"limit_g", q->limit_g},
+                             {"entry_g", q->entry_g},
+                             {"entry_ok", q->entry_ok},
+                             {"opening_g", or_null(q->opening_g)},
+                             {"opening_ok", maybe(q->opening_ok)},
+                             {"touchdown_g", or_null(q->touchdown_g)},
+                             {"touchdown_ok", maybe(q->touchdown_ok)}};
+  } else {
+    j["load_requirement"] = nullptr;
+  }
   j["steps"] = r.steps;
   j["rejected_steps"] = r.rejected_steps;
   j["function_evaluations"] = r.function_evaluations;
@@ -123,7 +177,8 @@ nlohmann::json summary_json(const trajectory_result& r, const scenario& s) {
                       {"altitude_m", e.state.altitude_m},
                       {"velocity_m_s", e.state.velocity_m_s},
                       {"load_g", e.state.load_g},
-                      {"heat_flux_w_m2", e.state.heat_flux_w_m2}});
+                      {"heat_flux_w_m2", e.state.heat_flux_w_m2},
+                      {"utc", utc_at(e.state.time_s)}});
   }
   j["events"] = events;
   return j;
@@ -139,9 +194,12 @@ std::string summary_text(const trajectory_result& r, const scenario& s, bool eng
   const auto spd = [&](double v) { return fmt::format("{:.1f} {}", v / u.speed_factor, vu); };
   std::string out;
   out += fmt::format("{}\n", s.name.empty() ? s.source : s.name);
-  out += fmt::format("  method {}, atmosphere {}, planet {} ({}{})\n", r.method,
-                     s.atmosphere.description, s.planet.constants.name, to_string(s.planet.gravity),
-                     s.planet.rotation ? ", rotating" : "");
+  out += fmt::format("  method {}, atmosphere {}, planet {} ({}, {}{}); altitudes {}\n", r.method,
+                     s.atmosphere.description, s.planet.constants.name, to_string(s.planet.shape),
+                     to_string(s.planet.gravity), s.planet.rotation ? ", rotating" : "",
+                     to_string(s.planet.altitude));
+  if (s.entry.epoch_unix_s)
+    out += fmt::format("  entry time         {}\n", format_utc(*s.entry.epoch_unix_s));
   if (r.deorbit) {
     out += fmt::format("  deorbit burn       {} at apogee ({} -> {})",
                        spd(r.deorbit->apogee_burn_m_s), spd(r.deorbit->apogee_velocity_m_s),
@@ -152,11 +210,14 @@ std::string summary_text(const trajectory_result& r, const scenario& s, bool eng
     out += "\n";
   }
   out += fmt::format(
-      "  entry              {} at {}, flight-path angle {:.3f} deg (inertial); relative to the "
-      "air {}, {:.3f} deg\n",
-      spd(r.entry.velocity_m_s), len(r.entry.altitude_m),
-      r.entry.inertial_flight_path_angle_rad * to_deg, spd(r.entry.relative_velocity_m_s),
-      r.entry.flight_path_angle_rad * to_deg);
+      "  entry point        {} altitude, latitude {:.4f} deg, longitude {:.4f} deg\n",
+      len(r.entry.altitude_m), r.entry.latitude_rad * to_deg, r.entry.longitude_rad * to_deg);
+  out += fmt::format(
+      "  entry velocity     inertial {}, flight-path angle {:.3f} deg, heading {:.3f} deg\n"
+      "                     relative {}, flight-path angle {:.3f} deg, heading {:.3f} deg\n",
+      spd(r.entry.velocity_m_s), r.entry.inertial_flight_path_angle_rad * to_deg,
+      r.entry.inertial_heading_rad * to_deg, spd(r.entry.relative_velocity_m_s),
+      r.entry.flight_path_angle_rad * to_deg, r.entry.heading_rad * to_deg);
   out += fmt::format(
       "  peak load          {:.3f} g at {}, t = {:.2f} s (thesis formula: {:.3f} g)\n",
       r.max_load.load_g, len(r.max_load.altitude_m), r.max_load.time_s, r.max_load.load_thesis_g);
@@ -171,6 +232,39 @@ std::string summary_text(const trajectory_result& r, const scenario& s, bool eng
       r.end_cause.empty() ? "" : " (" + r.end_cause + ")");
   out += fmt::format("  range              downrange {}, crossrange {}\n",
                      len(r.final_state.downrange_m), len(r.final_state.crossrange_m));
+  for (const parachute_event& p : r.parachutes) {
+    out += fmt::format(
+        "  parachute {:<8} deployed t = {:.2f} s at {}, {}, Mach {}, q = {:.4g} Pa; opening load "
+        "{:.3f} g at t = {:.2f} s\n",
+        p.name, p.deployed.time_s, len(p.deployed.altitude_m),
+        spd(p.deployed.relative_velocity_m_s),
+        p.deployed.mach ? fmt::format("{:.3f}", *p.deployed.mach) : std::string("-"),
+        p.deployed.dynamic_pressure_pa, p.peak_opening_load_g, p.peak_opening_load_time_s);
+  }
+  if (const auto& td = r.touchdown) {
+    out += fmt::format(
+        "  touchdown          t = {:.2f} s{}, {} ({} vertical; terminal {}), latitude {:.4f} deg, "
+        "longitude {:.4f} deg, impact energy {:.4g} J{}\n",
+        td->state.time_s,
+        s.entry.epoch_unix_s ? " (" + format_utc(*s.entry.epoch_unix_s + td->state.time_s) + ")"
+                             : std::string(),
+        spd(td->velocity_m_s), spd(td->vertical_velocity_m_s), spd(td->terminal_velocity_m_s),
+        td->state.latitude_rad * to_deg, td->state.longitude_rad * to_deg, td->impact_energy_j,
+        td->load_g ? fmt::format(", load {:.3f} g", *td->load_g) : std::string());
+  }
+  if (const auto& q = r.requirement) {
+    const auto verdict = [&](const std::optional<double>& g, const std::optional<bool>& ok,
+                             const char* none) {
+      return g ? fmt::format("{:.3f} g {}", *g, *ok ? "meets it" : "EXCEEDS it")
+               : std::string(none);
+    };
+    out += fmt::format(
+        "  load limit {:.3g} g  entry {}; opening {}; touchdown {}\n", q->limit_g,
+        verdict(q->entry_g, q->entry_ok, ""),
+        verdict(q->opening_g, q->opening_ok, "none (no parachute)"),
+        verdict(q->touchdown_g, q->touchdown_ok,
+                r.touchdown ? "not assessed (no [landing] stopping_distance)" : "no touchdown"));
+  }
   out += fmt::format("  integration        {} steps ({} rejected), {} evaluations\n", r.steps,
                      r.rejected_steps, r.function_evaluations);
   out += "  events\n";

@@ -33,7 +33,7 @@ def test_columns_are_the_csv_columns_as_numpy_arrays(cli, tmp_path):
     rows = list(csv.DictReader(io.StringIO(out.read_text())))
     r = reentry.run(FREEFLYER)
     header = list(rows[0].keys())
-    assert r.columns == [h for h in header if h != "event"]
+    assert r.columns == [h for h in header if h not in ("event", "altitude_kind")]
     assert len(r) == len(rows)
     for name in r.columns:
         a = r[name]
@@ -62,8 +62,10 @@ def test_scenario_from_toml_and_from_dict_with_units(cli_json):
     text = open(FREEFLYER).read()
     s = reentry.Scenario.from_toml(text, name="freeflyer.toml")
     assert s.name == "Freeflyer, 3 degree entry (thesis Chapter 5)"
-    expected = cli_json("run", FREEFLYER, "--json")
-    assert reentry.run(s).summary == expected
+    assert reentry.run(s).summary == cli_json("run", FREEFLYER, "--json")
+    # The example without its recovery system: stopped at the thesis's 10,000 ft, above the
+    # parachutes, so only its load requirement is left to write here.
+    expected = cli_json("run", FREEFLYER, "--json", "--set", "stop.altitude=10000 ft")
     d = {
         "name": "Freeflyer, 3 degree entry (thesis Chapter 5)",
         "planet": {"constants": "thesis"},
@@ -74,6 +76,7 @@ def test_scenario_from_toml_and_from_dict_with_units(cli_json):
         "aerodynamics": {"lift_coefficient": 0.1, "drag_coefficient": 0.27},
         "atmosphere": {"model": "thesis"},
         "stop": {"altitude": "10000 ft"},
+        "requirements": {"max_load": "4 g"},
     }
     assert reentry.run(reentry.Scenario.from_dict(d)).summary == expected
     assert reentry.run(d).summary == expected

@@ -139,15 +139,34 @@ void expect_freeflyer(const scenario& s, double angle_deg) {
   EXPECT_EQ(s.aero.constant_coefficients().drag_coefficient, 0.27);
   EXPECT_EQ(s.aero.constant_coefficients().bank_rad, 0.0);
   EXPECT_EQ(s.atmosphere.description, "thesis");
-  EXPECT_EQ(s.stop.altitude_m, 3048.0);
 }
 
 TEST(ScenarioExamples, Freeflyer3deg) {
-  expect_freeflyer(io::read_scenario(examples + "freeflyer-3deg.toml"), 3.0);
+  const scenario s = io::read_scenario(examples + "freeflyer-3deg.toml");
+  expect_freeflyer(s, 3.0);
+  // To the ground under a drogue and a main (the example's illustration; the thesis stops at
+  // 10,000 ft), with the thesis's 4 g payload limit.
+  EXPECT_EQ(s.stop.altitude_m, 0.0);
+  ASSERT_EQ(s.parachutes.size(), 2u);
+  EXPECT_EQ(s.parachutes[0].name, "drogue");
+  EXPECT_DOUBLE_EQ(s.parachutes[0].drag_area_m2, 0.12);
+  EXPECT_EQ(s.parachutes[0].trigger, deploy_trigger::altitude);
+  EXPECT_DOUBLE_EQ(s.parachutes[0].trigger_level, 3000.0);
+  EXPECT_DOUBLE_EQ(s.parachutes[0].inflation_time_s, 3.0);
+  EXPECT_TRUE(s.parachutes[0].release_at_next);
+  EXPECT_EQ(s.parachutes[1].name, "main");
+  EXPECT_DOUBLE_EQ(s.parachutes[1].drag_area_m2, 14.0);
+  EXPECT_DOUBLE_EQ(s.parachutes[1].trigger_level, 1200.0);
+  ASSERT_TRUE(s.landing.stopping_distance_m.has_value());
+  EXPECT_DOUBLE_EQ(*s.landing.stopping_distance_m, 0.6);
+  ASSERT_TRUE(s.requirements.max_load_g.has_value());
+  EXPECT_EQ(*s.requirements.max_load_g, 4.0);
 }
 
 TEST(ScenarioExamples, Freeflyer10deg) {
-  expect_freeflyer(io::read_scenario(examples + "freeflyer-10deg.toml"), 10.0);
+  const scenario s = io::read_scenario(examples + "freeflyer-10deg.toml");
+  expect_freeflyer(s, 10.0);
+  EXPECT_EQ(s.stop.altitude_m, 3048.0);  // 10000 ft
 }
 
 TEST(ScenarioExamples, BallisticCapsule) {
@@ -385,7 +404,8 @@ TEST(ScenarioErrors, MissingRequiredTable) {
   const std::string e = parse_error("[vehicle]\nmass = \"1 kg\"\nreference_area = \"1 m2\"\n");
   EXPECT_EQ(e,
             "scenario.toml: [entry]: altitude is required (a length with its unit, e.g. "
-            "\"350000 ft\"); the file has no [entry] table");
+            "\"350000 ft\"; or radius (geocentric) or geodetic_altitude); the file has no "
+            "[entry] table");
 }
 
 TEST(ScenarioErrors, NumberWhereAUnitStringIsExpected) {
@@ -442,8 +462,8 @@ TEST(ScenarioErrors, OutOfRangeValues) {
             "scenario.toml:13: [stop] altitude = \"130 km\": the stop altitude must be below the "
             "entry altitude (120000 m)");
   EXPECT_EQ(parse_error(with(minimal, "\"120 km\"", "\"-1 km\"")),
-            "scenario.toml:2: [entry] altitude = \"-1 km\": the entry altitude must be above the "
-            "stop altitude (0 m, the default)");
+            "scenario.toml:2: [entry] altitude = \"-1 km\": the entry point is -1000 m "
+            "(spherical altitude); it must be above the surface");
   EXPECT_EQ(parse_error(minimal + "[integrator]\nrelative_tolerance = 1e-16\n"),
             "scenario.toml:13: [integrator] relative_tolerance = 1e-16: relative_tolerance must "
             "be within [1e-14, 1e-1]");
@@ -672,8 +692,8 @@ TEST(ScenarioOverrides, ErrorsNameTheOptionInsteadOfALine) {
 TEST(ScenarioOverrides, UnknownKeysAndTables) {
   EXPECT_EQ(parse_error(minimal, {set("entry.altitud=1 km")}),
             "scenario.toml: --set entry.altitud=1 km: unknown key; [entry] takes altitude, "
-            "flight_path_angle, velocity, heading, latitude, longitude; did you mean "
-            "\"altitude\"?");
+            "radius, geodetic_altitude, flight_path_angle, velocity, heading, latitude, "
+            "geodetic_latitude, longitude, frame, time; did you mean \"altitude\"?");
   EXPECT_CONTAINS(parse_error(minimal, {set("entyr.altitude=1 km")}),
                   "scenario.toml: --set entyr.altitude=1 km: unknown table; expected one of ");
   EXPECT_CONTAINS(parse_error(minimal, {set("entyr.altitude=1 km")}), "did you mean [entry]?");

@@ -15,7 +15,10 @@ namespace {
 
 constexpr double ft = units::ft;
 
+// The thesis's cases stop at 10,000 ft (its Figures 21 and 34); examples/freeflyer-3deg.toml goes
+// on under parachutes, so the stop is set here for all of them.
 scenario example(const std::string& name, std::vector<io::override_setting> overrides = {}) {
+  overrides.insert(overrides.begin(), {"stop.altitude", "10000 ft"});
   return io::read_scenario(std::string(REENTRY_SOURCE_DIR) + "/examples/" + name + ".toml",
                            overrides);
 }

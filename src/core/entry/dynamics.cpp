@@ -15,7 +15,9 @@ entry_dynamics::entry_dynamics(const scenario& s)
       m_heating_factor(s.vehicle.nose_radius_m
                            ? sutton_graves_k_air / std::sqrt(*s.vehicle.nose_radius_m)
                            : 0.0),
-      m_j2_on(s.planet.gravity == gravity_model::j2) {
+      m_j2_on(s.planet.gravity == gravity_model::j2),
+      m_geodetic(s.planet.altitude == altitude_kind::geodetic),
+      m_ellipsoid{s.planet.constants.radius_m, s.planet.constants.flattening} {
   m_constant_aero = !s.aero.is_table();
   m_constant_sin_bank = std::sin(s.aero.constant_coefficients().bank_rad);
   m_constant_cos_bank = std::cos(s.aero.constant_coefficients().bank_rad);
@@ -59,7 +61,31 @@ vec3 entry_dynamics::gravity(const vec3& r) const {
 }
 
 double entry_dynamics::altitude(const entry_state& y) const {
+  // The geodetic altitude is the same in the inertial and the Earth-fixed frame: the ellipsoid
+  // is symmetric about the rotation axis.
+  if (m_geodetic)
+    return geodetic_altitude({y[0], y[1], y[2]}, m_ellipsoid);
   return std::sqrt(y[0] * y[0] + y[1] * y[1] + y[2] * y[2]) - m_radius;
+}
+
+double canopy_schedule::drag_area_at(double t) const {
+  if (t < deploy_time_s || t >= release_time_s)
+    return 0.0;
+  const double since = t - deploy_time_s;
+  if (since >= inflation_time_s)
+    return drag_area_m2;
+  return drag_area_m2 * std::pow(since / inflation_time_s, inflation_exponent);
+}
+
+double entry_dynamics::parachute_drag_area(double t) const {
+  double area = 0.0;
+  for (const canopy_schedule& c : m_canopies)
+    area += c.drag_area_at(t);
+  return area;
+}
+
+double entry_dynamics::vehicle_drag_area(double t, const entry_state& y) const {
+  return evaluate(t, y).aero.drag_coefficient * m_s->vehicle.reference_area_m2;
 }
 
 // Mach from the model's speed of sound; where US 1976 stops defining one (above 86 km) but keeps
@@ -81,7 +107,7 @@ point_values entry_dynamics::evaluate(double t, const entry_state& y) const {
   p.position_m = {y[0], y[1], y[2]};
   p.velocity_m_s = {y[3], y[4], y[5]};
   p.heat_load_j_m2 = y[6];
-  p.altitude_m = norm(p.position_m) - m_radius;
+  p.altitude_m = altitude(y);
   p.relative_velocity_m_s = p.velocity_m_s - cross(omega(), p.position_m);
   p.speed_m_s = norm(p.velocity_m_s);
   const double v = norm(p.relative_velocity_m_s);
@@ -100,6 +126,12 @@ point_values entry_dynamics::evaluate(double t, const entry_state& y) const {
     p.aero_acceleration_m_s2 =
         aerodynamic_acceleration(p.position_m, p.relative_velocity_m_s, v,
                                  p.dynamic_pressure_pa * m_area_over_mass, p.aero, sb, cb);
+    p.parachute_drag_area_m2 = parachute_drag_area(t);
+    if (p.parachute_drag_area_m2 > 0.0) {
+      p.aero_acceleration_m_s2 +=
+          p.relative_velocity_m_s *
+          (-p.dynamic_pressure_pa * p.parachute_drag_area_m2 / (m_s->vehicle.mass_kg * v));
+    }
   }
   p.load_g = norm(p.aero_acceleration_m_s2) / m_g0;
   p.load_thesis_g = norm(p.aero_acceleration_m_s2 + p.gravity_acceleration_m_s2) /
@@ -113,7 +145,7 @@ point_values entry_dynamics::evaluate(double t, const entry_state& y) const {
 void entry_dynamics::operator()(double t, const entry_state& y, entry_state& dydt) const {
   const vec3 r{y[0], y[1], y[2]};
   const vec3 v_rel = vec3{y[3], y[4], y[5]} - cross(omega(), r);
-  const double altitude = norm(r) - m_radius;
+  const double altitude = m_geodetic ? geodetic_altitude(r, m_ellipsoid) : norm(r) - m_radius;
   const atmosphere_sample air = m_s->atmosphere.model->sample(altitude);
   const double v = norm(v_rel);
   vec3 a = gravity(r);
@@ -129,6 +161,11 @@ void entry_dynamics::operator()(double t, const entry_state& y, entry_state& dyd
     }
     const double qs_m = 0.5 * air.density_kg_m3 * v * v * m_area_over_mass;
     a += aerodynamic_acceleration(r, v_rel, v, qs_m, c, sb, cb);
+    if (!m_canopies.empty()) {
+      // Canopy drag along the air-relative velocity: q CD_S / m, with q S/m = qs_m / A.
+      const double area = parachute_drag_area(t);
+      a += v_rel * (-qs_m * area / (m_s->vehicle.reference_area_m2 * v));
+    }
     heat_flux = m_heating_factor * std::sqrt(air.density_kg_m3) * v * v * v;
   }
   dydt[0] = y[3];

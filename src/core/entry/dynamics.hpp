@@ -5,6 +5,10 @@
 #include <array>
 #include <optional>
 
+#include <limits>
+#include <vector>
+
+#include "core/entry/ellipsoid.hpp"
 #include "core/entry/scenario.hpp"
 #include "core/entry/vec3.hpp"
 
@@ -18,6 +22,16 @@ using entry_state = std::array<double, state_size>;
 // Gas Mixtures", NASA TR R-376: q = k sqrt(rho / r_n) V^3 with k = 1.7415e-4 kg^0.5/m for air
 // (q in W/m2, rho in kg/m3, r_n in m, V in m/s).
 inline constexpr double sutton_graves_k_air = 1.7415e-4;
+
+// One canopy as the engine schedules it once it has deployed: its drag area at time t.
+struct canopy_schedule {
+  double deploy_time_s = 0.0;
+  double release_time_s = std::numeric_limits<double>::infinity();
+  double drag_area_m2 = 0.0;
+  double inflation_time_s = 0.0;
+  double inflation_exponent = 2.0;
+  [[nodiscard]] double drag_area_at(double t) const;
+};
 
 // Everything derived from one state, for the outputs and the events.
 struct point_values {
@@ -37,6 +51,7 @@ struct point_values {
   double load_thesis_g;            // |aero + gravity| / |gravity|: the thesis's n (1 g in vacuum)
   double heat_flux_w_m2;
   double heat_load_j_m2;
+  double parachute_drag_area_m2;  // of every canopy open at this time
 };
 
 // The Mach number of a speed in this air, or nothing where the model has no temperature.
@@ -55,6 +70,17 @@ class entry_dynamics {
   [[nodiscard]] double radius() const { return m_radius; }
   [[nodiscard]] double gravitational_parameter() const { return m_mu; }
   [[nodiscard]] double rotation_rate() const { return m_rotation_rate; }
+  [[nodiscard]] bool geodetic() const { return m_geodetic; }
+  [[nodiscard]] const ellipsoid& shape() const { return m_ellipsoid; }
+  // |gravity| at a position (for terminal speeds).
+  [[nodiscard]] double gravity_magnitude(const vec3& r) const { return norm(gravity(r)); }
+  // The vehicle's own drag area CD S at a state (without parachutes).
+  [[nodiscard]] double vehicle_drag_area(double t, const entry_state& y) const;
+
+  // The canopies deployed so far (the engine adds them as they deploy). Not thread-safe: each
+  // run owns its dynamics.
+  void set_canopies(std::vector<canopy_schedule> canopies) { m_canopies = std::move(canopies); }
+  [[nodiscard]] double parachute_drag_area(double t) const;
 
  private:
   vec3 gravity(const vec3& r) const;
@@ -69,6 +95,9 @@ class entry_dynamics {
   double m_area_over_mass;
   double m_heating_factor;  // k / sqrt(r_n), or 0 without a nose radius
   bool m_j2_on;
+  bool m_geodetic;  // altitudes above the ellipsoid rather than the sphere
+  ellipsoid m_ellipsoid;
+  std::vector<canopy_schedule> m_canopies;
 };
 
 }  // namespace reentry

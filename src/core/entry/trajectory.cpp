@@ -7,6 +7,7 @@
 #include <string>
 
 #include "core/entry/dynamics.hpp"
+#include "core/entry/ellipsoid.hpp"
 #include "core/entry/frames.hpp"
 #include "core/entry/kepler.hpp"
 #include "core/error.hpp"
@@ -38,12 +39,14 @@ namespace {
 using rk = ode::embedded_rk<state_size>;
 
 // What an event watches: g(t, y) = quantity - level.
-enum class event_quantity { altitude, mach, time };
+enum class event_quantity { altitude, mach, dynamic_pressure, time };
 enum class event_role {
   report,      // recorded, the run goes on (interface entry, Mach thresholds)
   interface,   // the atmosphere interface: upward is a skip-out
   terminal,    // ends the run (stop altitude, ground)
   breakpoint,  // a kink of the atmosphere or the aerodynamic table: the step restarts there
+  deploy,      // a canopy's deployment condition: it opens (if the one before is out)
+  inflated,    // a canopy reaches its full drag area: recorded, and the step restarts there
 };
 
 struct event_spec {
@@ -53,7 +56,8 @@ struct event_spec {
   event_role role;
   std::string name;
   outcome ends_with = outcome::stop_altitude;
-  int sign = 0;  // the side of the level the run is on: -1 below, +1 above
+  int sign = 0;            // the side of the level the run is on: -1 below, +1 above
+  std::size_t canopy = 0;  // deploy and inflated: which parachute
 };
 
 struct located {
@@ -90,6 +94,10 @@ class engine {
   void finish(outcome o, const std::string& cause, double t, const entry_state& y);
   bool coast_to_next_entry(double& t, entry_state& y);
   double step_limit(const rk& stepper, double t_max) const;
+  bool deploy_due(const event_spec& e) const;
+  void deploy(std::size_t canopy, double t, const entry_state& y);
+  void track_opening_loads(double t_from, double t_to, const rk& stepper);
+  void finish_touchdown_and_requirements();
 
   const scenario& m_s;
   run_options m_opt;
@@ -108,15 +116,23 @@ class engine {
     double heat[3] = {0, 0, 0};
     int count = 0;
   } m_window;
+  // Deployed canopies (index into the scenario's parachutes, parallel to m_res.parachutes).
+  std::vector<std::size_t> m_deployed;
+  std::vector<canopy_schedule> m_schedule;
+  std::optional<trajectory_sample> m_max_load_before_deploy;
+  entry_state m_final_y{};
 };
 
 void engine::set_initial_state() {
   const auto& e = m_s.entry;
+  // The entry point: its direction from the geocentric latitude, its radius from the altitude in
+  // the run's kind.
+  const double altitude_above_sphere = norm(entry_position_m(m_s)) - m_dyn.radius();
   double speed = 0.0;
   if (m_s.orbit) {
     deorbit_input in{.apogee_altitude_m = m_s.orbit->apogee_altitude_m,
                      .perigee_altitude_m = m_s.orbit->perigee_altitude_m,
-                     .entry_altitude_m = e.altitude_m,
+                     .entry_altitude_m = altitude_above_sphere,
                      .entry_flight_path_angle_rad = e.flight_path_angle_rad,
                      .forced_entry_velocity_m_s = e.velocity_m_s};
     m_res.deorbit = solve_deorbit(in, m_s.planet.constants);
@@ -127,12 +143,14 @@ void engine::set_initial_state() {
     }
     speed = *e.velocity_m_s;
   }
-  // The entry velocity is inertial: the deorbit burn gives an inertial speed, and a given entry
-  // state is read the same way.
+  // The deorbit burn gives an inertial speed; a given entry state is inertial or relative to the
+  // rotating Earth as the scenario declares (converted exactly: v = v_rel + omega x r).
   vec3 r, v;
-  to_cartesian({e.altitude_m, speed, e.flight_path_angle_rad, e.heading_rad, e.latitude_rad,
-                e.longitude_rad},
+  to_cartesian({altitude_above_sphere, speed, e.flight_path_angle_rad, e.heading_rad,
+                e.latitude_rad, e.longitude_rad},
                m_dyn.radius(), r, v);
+  if (e.frame == velocity_frame::relative)
+    v += cross(m_dyn.omega(), r);
   m_y0 = {r.x, r.y, r.z, v.x, v.y, v.z, 0.0};
 
   // The great circle through the entry point along the initial Earth-relative ground track.
@@ -151,12 +169,13 @@ void engine::set_initial_state() {
 void engine::build_events() {
   using ode::crossing_direction;
   const double stop = m_s.stop.altitude_m;
-  if (stop > 0.0) {
+  if (stop > m_s.landing.elevation_m) {
     m_events.push_back({event_quantity::altitude, stop, crossing_direction::decreasing,
                         event_role::terminal, "stop_altitude", outcome::stop_altitude});
   }
-  m_events.push_back({event_quantity::altitude, 0.0, crossing_direction::decreasing,
-                      event_role::terminal, "ground", outcome::ground});
+  m_events.push_back({event_quantity::altitude, m_s.landing.elevation_m,
+                      crossing_direction::decreasing, event_role::terminal, "ground",
+                      outcome::ground});
   m_events.push_back({event_quantity::altitude, m_s.events.interface_altitude_m,
                       crossing_direction::any, event_role::interface, "interface"});
   for (double m : m_s.events.mach_thresholds) {
@@ -180,6 +199,18 @@ void engine::build_events() {
           {q, b, crossing_direction::any, event_role::breakpoint, "aerodynamic_breakpoint"});
     }
   }
+  for (std::size_t i = 0; i < m_s.parachutes.size(); ++i) {
+    const parachute_settings& p = m_s.parachutes[i];
+    const event_quantity q = p.trigger == deploy_trigger::mach ? event_quantity::mach
+                             : p.trigger == deploy_trigger::dynamic_pressure
+                                 ? event_quantity::dynamic_pressure
+                             : p.trigger == deploy_trigger::altitude ? event_quantity::altitude
+                                                                     : event_quantity::time;
+    m_events.push_back({q, p.trigger_level,
+                        q == event_quantity::time ? crossing_direction::increasing
+                                                  : crossing_direction::decreasing,
+                        event_role::deploy, "deploy_" + p.name, outcome::stop_altitude, 0, i});
+  }
   for (auto& e : m_events)
     e.sign = side_at_start(e);
 }
@@ -194,6 +225,8 @@ double engine::event_value(const event_spec& e, double t, const entry_state& y) 
       const auto p = m_dyn.evaluate(t, y);
       return p.mach ? *p.mach - e.level : -e.level;
     }
+    case event_quantity::dynamic_pressure:
+      return m_dyn.evaluate(t, y).dynamic_pressure_pa - e.level;
   }
   return 0.0;
 }
@@ -221,14 +254,17 @@ trajectory_sample engine::sample(double t, const entry_state& y) {
   s.velocity_m_s = p.speed_m_s;
   s.relative_velocity_m_s = p.relative_speed_m_s;
   s.flight_path_angle_rad = sph.flight_path_angle_rad;
-  s.inertial_flight_path_angle_rad =
-      to_spherical(p.position_m, p.velocity_m_s, m_dyn.radius()).flight_path_angle_rad;
+  const spherical_state inertial = to_spherical(p.position_m, p.velocity_m_s, m_dyn.radius());
+  s.inertial_flight_path_angle_rad = inertial.flight_path_angle_rad;
   s.heading_rad = sph.heading_rad;
-  s.latitude_rad = sph.latitude_rad;
+  s.inertial_heading_rad = inertial.heading_rad;
+  const vec3 fixed = inertial_to_fixed(p.position_m, m_dyn.rotation_rate(), t);
+  s.latitude_rad = m_dyn.geodetic() ? cartesian_to_geodetic(fixed, m_dyn.shape()).latitude_rad
+                                    : sph.latitude_rad;
   double lon = sph.longitude_rad - m_dyn.rotation_rate() * t;
   lon = std::remainder(lon, 2.0 * std::numbers::pi);
   s.longitude_rad = lon;
-  const vec3 u = normalized(inertial_to_fixed(p.position_m, m_dyn.rotation_rate(), t));
+  const vec3 u = normalized(fixed);
   const double raw = std::atan2(dot(u, m_along0), dot(u, m_p0));
   const double turns = std::round((m_last_downrange_angle - raw) / (2.0 * std::numbers::pi));
   const double angle = raw + 2.0 * std::numbers::pi * turns;
@@ -246,6 +282,7 @@ trajectory_sample engine::sample(double t, const entry_state& y) {
   s.lift_coefficient = p.aero.lift_coefficient;
   s.drag_coefficient = p.aero.drag_coefficient;
   s.bank_rad = p.aero.bank_rad;
+  s.parachute_drag_area_m2 = p.parachute_drag_area_m2;
   return s;
 }
 
@@ -345,6 +382,7 @@ void engine::record_peak(const char* name, bool load, double a, double b, rk& pr
 }
 
 void engine::finish(outcome o, const std::string& cause, double t, const entry_state& y) {
+  m_final_y = y;
   m_res.end = o;
   m_res.end_cause = cause;
   const char* name = to_string(o);
@@ -385,7 +423,7 @@ double engine::step_limit(const rk& stepper, double t_max) const {
   const double proposed = stepper.next_step_size();
   const double r = std::sqrt(y[0] * y[0] + y[1] * y[1] + y[2] * y[2]);
   const double climb = (y[0] * y[3] + y[1] * y[4] + y[2] * y[5]) / r;
-  const double altitude = r - m_dyn.radius();
+  const double altitude = m_dyn.altitude(y);
   double limit = t_max;
   for (const auto& e : m_events) {
     double dt = 0.0;
@@ -400,10 +438,143 @@ double engine::step_limit(const rk& stepper, double t_max) const {
   return limit;
 }
 
+// A canopy opens once, and only after the one before it (a main after its drogue).
+bool engine::deploy_due(const event_spec& e) const {
+  const auto deployed = [&](std::size_t i) {
+    return std::find(m_deployed.begin(), m_deployed.end(), i) != m_deployed.end();
+  };
+  return !deployed(e.canopy) && (e.canopy == 0 || deployed(e.canopy - 1));
+}
+
+void engine::deploy(std::size_t canopy, double t, const entry_state& y) {
+  const parachute_settings& p = m_s.parachutes[canopy];
+  if (m_deployed.empty())
+    m_max_load_before_deploy = m_res.max_load;
+  // The canopies out so far are cut away if they are meant to be (a drogue when the main opens).
+  for (std::size_t k = 0; k < m_deployed.size(); ++k) {
+    const parachute_settings& earlier = m_s.parachutes[m_deployed[k]];
+    if (earlier.release_at_next && m_schedule[k].release_time_s > t) {
+      m_schedule[k].release_time_s = t;
+      record("release_" + earlier.name, t, y);
+    }
+  }
+  m_deployed.push_back(canopy);
+  m_schedule.push_back({.deploy_time_s = t,
+                        .drag_area_m2 = p.drag_area_m2,
+                        .inflation_time_s = p.inflation_time_s,
+                        .inflation_exponent = p.inflation_exponent});
+  m_dyn.set_canopies(m_schedule);
+  record("deploy_" + p.name, t, y);
+  parachute_event ev{.name = p.name,
+                     .deployed = m_res.events.back().state,
+                     .inflated = std::nullopt,
+                     .peak_opening_load_g = m_res.events.back().state.load_g,
+                     .peak_opening_load_time_s = t};
+  if (p.inflation_time_s > 0.0) {
+    m_events.push_back({event_quantity::time, t + p.inflation_time_s,
+                        ode::crossing_direction::increasing, event_role::inflated,
+                        "inflated_" + p.name, outcome::stop_altitude, -1, canopy});
+  } else {
+    ev.inflated = ev.deployed;
+  }
+  if (ev.peak_opening_load_g > m_res.max_load.load_g)
+    m_res.max_load = ev.deployed;
+  m_res.parachutes.push_back(std::move(ev));
+  // The next canopy's condition may already hold (a main's altitude passed under the drogue's
+  // inflation): it opens now.
+  for (std::size_t i = 0; i < m_events.size(); ++i) {
+    const event_spec& next = m_events[i];
+    if (next.role != event_role::deploy || next.canopy != canopy + 1 || !deploy_due(next))
+      continue;
+    const bool passed =
+        next.direction == ode::crossing_direction::increasing ? next.sign > 0 : next.sign < 0;
+    if (passed)
+      deploy(canopy + 1, t, y);
+    break;
+  }
+}
+
+// The opening load: the largest sensed load while a canopy inflates, by sampling the step's dense
+// output over the inflation and refining the best sample by golden-section search.
+void engine::track_opening_loads(double t_from, double t_to, const rk& stepper) {
+  for (std::size_t k = 0; k < m_schedule.size(); ++k) {
+    const canopy_schedule& c = m_schedule[k];
+    const double lo = std::max(t_from, c.deploy_time_s);
+    const double hi = std::min(t_to, c.deploy_time_s + c.inflation_time_s);
+    if (!(hi > lo))
+      continue;
+    const auto load = [&](double t) { return m_dyn.evaluate(t, stepper.dense(t)).load_g; };
+    constexpr int n = 8;
+    double best_t = lo, best = load(lo);
+    for (int i = 1; i <= n; ++i) {
+      const double t = lo + (hi - lo) * i / n;
+      const double value = load(t);
+      if (value > best)
+        best = value, best_t = t;
+    }
+    const double h = (hi - lo) / n;
+    const auto [t_peak, v_peak] = ode::locate_maximum(
+        load, std::max(lo, best_t - h), std::min(hi, best_t + h), 1e-7 * std::max(1.0, hi));
+    if (v_peak > best)
+      best = v_peak, best_t = t_peak;
+    parachute_event& ev = m_res.parachutes[k];
+    if (best > ev.peak_opening_load_g) {
+      ev.peak_opening_load_g = best;
+      ev.peak_opening_load_time_s = best_t;
+    }
+    if (best > m_res.max_load.load_g) {
+      // The flight's peak: written with the other rows, so the written trajectory holds it.
+      m_res.max_load = sample(best_t, stepper.dense(best_t));
+      if (m_opt.record_samples)
+        m_res.samples.push_back(m_res.max_load);
+    }
+  }
+}
+
+void engine::finish_touchdown_and_requirements() {
+  if (m_res.end == outcome::ground) {
+    touchdown_state td;
+    td.state = m_res.final_state;
+    td.velocity_m_s = td.state.relative_velocity_m_s;
+    td.vertical_velocity_m_s =
+        -td.state.relative_velocity_m_s * std::sin(td.state.flight_path_angle_rad);
+    td.impact_energy_j = 0.5 * m_s.vehicle.mass_kg * td.velocity_m_s * td.velocity_m_s;
+    const double area =
+        td.state.drag_coefficient * m_s.vehicle.reference_area_m2 + td.state.parachute_drag_area_m2;
+    const double g = m_dyn.gravity_magnitude({m_final_y[0], m_final_y[1], m_final_y[2]});
+    if (td.state.density_kg_m3 > 0.0 && area > 0.0) {
+      td.terminal_velocity_m_s =
+          std::sqrt(2.0 * m_s.vehicle.mass_kg * g / (td.state.density_kg_m3 * area));
+    }
+    if (const auto d = m_s.landing.stopping_distance_m) {
+      td.load_g = td.velocity_m_s * td.velocity_m_s /
+                      (2.0 * m_s.planet.constants.standard_gravity_m_s2 * *d) +
+                  1.0;
+    }
+    m_res.touchdown = td;
+  }
+  if (!m_s.requirements.max_load_g)
+    return;
+  load_requirement_check check;
+  check.limit_g = *m_s.requirements.max_load_g;
+  check.entry_g = (m_max_load_before_deploy ? *m_max_load_before_deploy : m_res.max_load).load_g;
+  check.entry_ok = check.entry_g <= check.limit_g;
+  for (const parachute_event& p : m_res.parachutes)
+    check.opening_g = std::max(check.opening_g.value_or(0.0), p.peak_opening_load_g);
+  if (check.opening_g)
+    check.opening_ok = *check.opening_g <= check.limit_g;
+  if (m_res.touchdown && m_res.touchdown->load_g) {
+    check.touchdown_g = m_res.touchdown->load_g;
+    check.touchdown_ok = *check.touchdown_g <= check.limit_g;
+  }
+  m_res.requirement = check;
+}
+
 trajectory_result engine::run() {
   set_initial_state();
   build_events();
   m_res.method = to_string(m_s.integrator.method);
+  m_res.altitude = m_s.planet.altitude;
   m_res.entry = sample(0.0, m_y0);
   m_res.max_load = m_res.entry;
   m_res.max_heat_flux = m_res.entry;
@@ -495,10 +666,27 @@ trajectory_result engine::run() {
         record(e.name, hit.t, y_hit);
         continue;
       }
+      if (e.role == event_role::deploy && !deploy_due(e))
+        continue;
       t_kept = hit.t;
       track_peaks(previous, stepper, t_kept, y_hit);
       emit_regular_samples(t0, t_kept, stepper);
-      if (e.role == event_role::terminal) {
+      track_opening_loads(t0, t_kept, stepper);
+      if (e.role == event_role::deploy || e.role == event_role::inflated) {
+        // deploy() may add events: `e` is not used after it.
+        const std::size_t canopy = e.canopy;
+        if (e.role == event_role::deploy) {
+          deploy(canopy, hit.t, y_hit);
+        } else {
+          record(e.name, hit.t, y_hit);
+          for (parachute_event& p : m_res.parachutes) {
+            if (p.name == m_s.parachutes[canopy].name)
+              p.inflated = m_res.events.back().state;
+          }
+        }
+        restart(hit.t, y_hit);
+        restarted = true;
+      } else if (e.role == event_role::terminal) {
         finish(e.ends_with, "", hit.t, y_hit);
         ended = true;
       } else if (e.role == event_role::breakpoint) {
@@ -539,12 +727,14 @@ trajectory_result engine::run() {
       continue;
     track_peaks(previous, stepper, t1, y1);
     emit_regular_samples(t0, t1, stepper);
+    track_opening_loads(t0, t1, stepper);
     if (t1 >= t_max) {
       finish(outcome::max_time, "", t1, y1);
       break;
     }
   }
   count();
+  finish_touchdown_and_requirements();
   std::stable_sort(
       m_res.samples.begin(), m_res.samples.end(),
       [](const trajectory_sample& a, const trajectory_sample& b) { return a.time_s < b.time_s; });

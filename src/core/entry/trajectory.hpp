@@ -28,11 +28,12 @@ struct trajectory_sample {
   double relative_velocity_m_s = 0.0;           // relative to the co-rotating air
   double flight_path_angle_rad = 0.0;           // of the air-relative velocity; negative descending
   double inertial_flight_path_angle_rad = 0.0;  // of the inertial velocity
-  double heading_rad = 0.0;    // of the air-relative velocity, from north clockwise
-  double latitude_rad = 0.0;   // geocentric
-  double longitude_rad = 0.0;  // Earth-fixed
-  double downrange_m = 0.0;    // along the entry point's great circle, on the surface
-  double crossrange_m = 0.0;   // from that great circle, positive to the right
+  double heading_rad = 0.0;           // of the air-relative velocity, from north clockwise
+  double inertial_heading_rad = 0.0;  // of the inertial velocity
+  double latitude_rad = 0.0;          // geodetic with geodetic altitudes, else geocentric
+  double longitude_rad = 0.0;         // Earth-fixed
+  double downrange_m = 0.0;           // along the entry point's great circle, on the surface
+  double crossrange_m = 0.0;          // from that great circle, positive to the right
   double density_kg_m3 = 0.0;
   std::optional<double> mach;  // absent where the atmosphere has no speed of sound
   double dynamic_pressure_pa = 0.0;
@@ -43,12 +44,45 @@ struct trajectory_sample {
   double lift_coefficient = 0.0;
   double drag_coefficient = 0.0;
   double bank_rad = 0.0;
+  double parachute_drag_area_m2 = 0.0;  // CD S of the canopies open
 };
 
 struct trajectory_event {
   std::string name;  // entry, interface_exit, interface_entry, skip_out, coast_end, load_peak,
                      // heat_flux_peak, mach_<M>, stop_altitude, ground, max_time, step_failure
   trajectory_sample state;
+};
+
+// One canopy's deployment: the conditions at deployment and the opening load.
+struct parachute_event {
+  std::string name;
+  trajectory_sample deployed;
+  std::optional<trajectory_sample> inflated;  // at full drag area (if reached before the end)
+  double peak_opening_load_g = 0.0;           // sensed, over the inflation
+  double peak_opening_load_time_s = 0.0;
+};
+
+// The end on the ground (outcome `ground`).
+struct touchdown_state {
+  trajectory_sample state;
+  double velocity_m_s = 0.0;           // relative to the ground (the impact speed)
+  double vertical_velocity_m_s = 0.0;  // its downward component
+  double impact_energy_j = 0.0;        // m v^2 / 2 with that speed
+  // sqrt(2 m g / (rho (CD S + CD S of the canopies))) there: the speed an equilibrium descent
+  // would have at the touchdown altitude.
+  double terminal_velocity_m_s = 0.0;
+  std::optional<double> load_g;  // with [landing] stopping_distance: v^2 / (2 g0 d) + 1
+};
+
+// Each phase's peak sensed load against the scenario's [requirements] max_load.
+struct load_requirement_check {
+  double limit_g = 0.0;
+  double entry_g = 0.0;               // before the first deployment (the whole flight without)
+  std::optional<double> opening_g;    // the largest opening load (none without parachutes)
+  std::optional<double> touchdown_g;  // none when the run did not touch down or no stroke
+  bool entry_ok = true;
+  std::optional<bool> opening_ok;
+  std::optional<bool> touchdown_ok;
 };
 
 struct trajectory_result {
@@ -59,12 +93,16 @@ struct trajectory_result {
   outcome end = outcome::stop_altitude;
   std::string end_cause;  // why, for step_failure (and details for skip_out)
   trajectory_sample final_state;
-  trajectory_sample max_load;       // the sample at the peak sensed load
-  trajectory_sample max_heat_flux;  // the sample at the peak heat flux
+  trajectory_sample max_load;               // the sample at the peak sensed load
+  trajectory_sample max_heat_flux;          // the sample at the peak heat flux
+  std::vector<parachute_event> parachutes;  // by deployment
+  std::optional<touchdown_state> touchdown;
+  std::optional<load_requirement_check> requirement;
   std::size_t steps = 0;
   std::size_t rejected_steps = 0;
   std::size_t function_evaluations = 0;
-  std::string method;  // dopri5, dop853, taylor_density
+  std::string method;                                 // dopri5, dop853, taylor_density
+  altitude_kind altitude = altitude_kind::spherical;  // what every altitude above is
 };
 
 struct run_options {

@@ -1,0 +1,201 @@
+// Flown entries and the descent to touchdown (issue #8).
+// References:
+//   - Stardust sample return capsule, 15 January 2006 (examples/stardust.toml cites its entry
+//     state): the reconstructed flight (P. N. Desai, G. D. Qualls, "Stardust Entry
+//     Reconstruction", AIAA 2008-1198) has a peak deceleration of 32.89 g and Mach 1.23 (the
+//     drogue's deployment) 137.9 s after entry interface, at 31.03 km. Issue #8's tolerances:
+//     10% on the peak, 5% on the time.
+//   - Terminal descent: in equilibrium drag balances weight, so v_t = sqrt(2 m g / (rho CD_S))
+//     with CD_S the vehicle's CD A plus the canopy's drag area (e.g. Knacke, Parachute Recovery
+//     Systems Design Manual, 1992, ch. 5).
+//   - Opening with no inflation time: the drag area steps to its full value, so just after
+//     deployment the sensed load is q (CD A + CD_S) / (m g0), the speed being continuous.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "core/atmosphere/atmosphere.hpp"
+#include "core/entry/trajectory.hpp"
+#include "io/scenario_file.hpp"
+
+namespace reentry {
+namespace {
+
+scenario example(const std::string& name, std::vector<io::override_setting> overrides = {}) {
+  return io::read_scenario(std::string(REENTRY_SOURCE_DIR) + "/examples/" + name + ".toml",
+                           overrides);
+}
+
+const trajectory_event* find_event(const trajectory_result& r, const std::string& name) {
+  const auto it = std::find_if(r.events.begin(), r.events.end(),
+                               [&](const trajectory_event& e) { return e.name == name; });
+  return it == r.events.end() ? nullptr : &*it;
+}
+
+TEST(FlownEntries, StardustPeakDecelerationAndTimeToMach123) {
+  // US 1976, J2, rotation, the WGS 84 ellipsoid, the entry at the published 6503.14 km radius.
+  // Measured: 32.49 g (1.2% under 32.89 g); Mach 1.23 at 135.86 s (1.5% early) at 31.66 km.
+  const auto r = run_trajectory(example("stardust"));
+  EXPECT_EQ(r.end, outcome::ground);
+  EXPECT_NEAR(r.max_load.load_g / 32.89, 1.0, 0.10);
+  const trajectory_event* mach = find_event(r, "mach_1.23");
+  ASSERT_NE(mach, nullptr);
+  EXPECT_NEAR(mach->state.time_s / 137.9, 1.0, 0.05);
+  // The altitude is not a figure the issue sets a tolerance on; 3% covers what was measured.
+  EXPECT_NEAR(mach->state.altitude_m / 31.03e3, 1.0, 0.03);
+  // The entry point: 6503.14 km is about 134.5 km above the ellipsoid near 42 deg N (issue #8;
+  // an independent fixed-point iteration on the geodetic equations gives 134,459.90 m at
+  // 41.8 deg N).
+  EXPECT_NEAR(r.entry.altitude_m, 134459.90, 0.01);
+}
+
+TEST(FlownEntries, StardustIsSensitiveToTheEntryAltitudeReadingAndTheFrame) {
+  // docs/flown-entries.md: reading "125 km" as the altitude over the ellipsoid starts the entry
+  // 9.5 km lower: Mach 1.23 comes 16 s early (121.6 s, outside the 5%) and the peak reads 35.9 g.
+  // Taking 12.9 km/s and -8.2 deg as Earth-relative makes the air-relative path shallower (-8.2
+  // instead of -8.43 deg) although 342 m/s faster: the peak falls to 30.9 g and Mach 1.23 comes
+  // at 143.5 s (4% late).
+  const auto low = run_trajectory(example("stardust", {{"entry.geodetic_altitude", "125 km"}}));
+  const trajectory_event* mach_low = find_event(low, "mach_1.23");
+  ASSERT_NE(mach_low, nullptr);
+  EXPECT_NEAR(mach_low->state.time_s, 121.6, 0.5);
+  EXPECT_GT(std::abs(mach_low->state.time_s / 137.9 - 1.0), 0.05);
+  EXPECT_NEAR(low.max_load.load_g, 35.9, 0.1);
+  const auto relative = run_trajectory(example("stardust", {{"entry.frame", "relative"}}));
+  const trajectory_event* mach_rel = find_event(relative, "mach_1.23");
+  ASSERT_NE(mach_rel, nullptr);
+  EXPECT_NEAR(relative.entry.relative_velocity_m_s, 12900.0, 1e-6);
+  EXPECT_NEAR(mach_rel->state.time_s, 143.5, 0.5);
+  EXPECT_NEAR(relative.max_load.load_g, 30.9, 0.1);
+}
+
+// A ballistic capsule over a non-rotating sphere under one canopy that opens at once high up, so
+// that it has long settled to its terminal speed by the altitudes checked.
+scenario capsule_under_canopy() {
+  return io::parse_scenario(R"(
+[planet]
+constants = "wgs84"
+[entry]
+altitude = "30 km"
+velocity = "300 m/s"
+flight_path_angle = "-90 deg"
+[vehicle]
+mass = "100 kg"
+reference_area = "1 m2"
+[aerodynamics]
+drag_coefficient = 1.0
+[atmosphere]
+model = "us1976"
+[integrator]
+method = "dop853"
+relative_tolerance = 1e-10
+absolute_tolerance = 1e-10
+[[parachute]]
+name = "main"
+drag_area = "50 m2"
+deploy_altitude = "25 km"
+)",
+                            "capsule.toml");
+}
+
+TEST(Parachutes, DescentAtTheTerminalSpeedAtSeveralAltitudes) {
+  // The descent lags the local terminal speed by about v_t^2 / (4 g H) (the density grows as it
+  // falls): 3e-4 at 10 km with H ~ 6-8 km, so 0.5% (the issue's tolerance) is met with margin.
+  const scenario base = capsule_under_canopy();
+  const double total_area = 1.0 + 50.0;  // CD A + CD_S
+  for (double altitude_m : {15000.0, 10000.0, 5000.0, 2000.0, 500.0}) {
+    SCOPED_TRACE(altitude_m);
+    scenario s = base;
+    s.stop.altitude_m = altitude_m;
+    const auto r = run_trajectory(s, {.record_samples = false});
+    ASSERT_EQ(r.end, outcome::stop_altitude);
+    const double rho = s.atmosphere.model->sample(altitude_m).density_kg_m3;
+    const double radius = s.planet.constants.radius_m + altitude_m;
+    const double g = s.planet.constants.gravitational_parameter_m3_s2 / (radius * radius);
+    const double terminal = std::sqrt(2.0 * 100.0 * g / (rho * total_area));
+    EXPECT_NEAR(r.final_state.relative_velocity_m_s / terminal, 1.0, 0.005);
+  }
+  // To the ground: the reported terminal speed is this formula at the touchdown altitude.
+  const auto ground = run_trajectory(base, {.record_samples = false});
+  ASSERT_TRUE(ground.touchdown.has_value());
+  const double rho0 = base.atmosphere.model->sample(0.0).density_kg_m3;
+  const double g0 = base.planet.constants.gravitational_parameter_m3_s2 /
+                    std::pow(base.planet.constants.radius_m, 2);
+  EXPECT_NEAR(ground.touchdown->terminal_velocity_m_s,
+              std::sqrt(2.0 * 100.0 * g0 / (rho0 * total_area)), 1e-9);
+  EXPECT_NEAR(ground.touchdown->velocity_m_s / ground.touchdown->terminal_velocity_m_s, 1.0, 0.005);
+  EXPECT_NEAR(ground.touchdown->impact_energy_j,
+              0.5 * 100.0 * std::pow(ground.touchdown->velocity_m_s, 2), 1e-9);
+}
+
+TEST(Parachutes, AnInstantOpeningLoadIsTheDynamicPressureOverTheDragArea) {
+  const scenario s = capsule_under_canopy();
+  const auto r = run_trajectory(s, {.record_samples = false});
+  ASSERT_EQ(r.parachutes.size(), 1u);
+  const parachute_event& p = r.parachutes[0];
+  EXPECT_NEAR(p.deployed.altitude_m, 25000.0, 1e-3);
+  const double expected = p.deployed.dynamic_pressure_pa * (1.0 + 50.0) /
+                          (100.0 * s.planet.constants.standard_gravity_m_s2);
+  EXPECT_NEAR(p.peak_opening_load_g / expected, 1.0, 1e-9);
+  EXPECT_NEAR(p.peak_opening_load_time_s, p.deployed.time_s, 1e-9);
+  // The flight's peak is that opening (the entry at 300 m/s barely loads it).
+  EXPECT_NEAR(r.max_load.load_g, p.peak_opening_load_g, 1e-9 * expected);
+}
+
+TEST(Parachutes, FreeflyerMeetsItsFourGRequirementThroughTouchdown) {
+  // examples/freeflyer-3deg.toml: the thesis's entry (peak 2.868 g, as the engine's thesis-case
+  // test), a drogue at 3 km and a main at 1.2 km, a 0.6 m crushable base.
+  const scenario s = example("freeflyer-3deg");
+  const auto r = run_trajectory(s);
+  ASSERT_EQ(r.end, outcome::ground);
+  ASSERT_TRUE(r.requirement.has_value());
+  const load_requirement_check& q = *r.requirement;
+  EXPECT_EQ(q.limit_g, 4.0);
+  EXPECT_NEAR(q.entry_g, 2.868, 0.001);
+  EXPECT_TRUE(q.entry_ok);
+  ASSERT_EQ(r.parachutes.size(), 2u);
+  EXPECT_EQ(r.parachutes[0].name, "drogue");
+  EXPECT_EQ(r.parachutes[1].name, "main");
+  // The drogue is cut away as the main opens; both open below 10,000 ft.
+  const trajectory_event* release = find_event(r, "release_drogue");
+  ASSERT_NE(release, nullptr);
+  EXPECT_NEAR(release->state.time_s, r.parachutes[1].deployed.time_s, 1e-12);
+  EXPECT_NEAR(r.parachutes[1].deployed.altitude_m, 1200.0, 1e-3);
+  ASSERT_TRUE(q.opening_g.has_value());
+  EXPECT_EQ(*q.opening_g,
+            std::max(r.parachutes[0].peak_opening_load_g, r.parachutes[1].peak_opening_load_g));
+  EXPECT_LT(*q.opening_g, 4.0);
+  // The touchdown load is the stroke formula of the touchdown speed (0.6 m).
+  ASSERT_TRUE(r.touchdown && r.touchdown->load_g && q.touchdown_g);
+  const double v = r.touchdown->velocity_m_s;
+  // g0 is the thesis set's (32.14824 ft/s2): the example flies with the thesis's constants.
+  const double g0 = s.planet.constants.standard_gravity_m_s2;
+  EXPECT_NEAR(*r.touchdown->load_g, v * v / (2.0 * g0 * 0.6) + 1.0, 1e-12);
+  EXPECT_LT(*q.touchdown_g, 4.0);
+  // Under the main it has settled to its terminal speed (14 m2 + the sphere's 0.035 m2).
+  EXPECT_NEAR(v / r.touchdown->terminal_velocity_m_s, 1.0, 0.005);
+}
+
+TEST(Parachutes, AMainWaitsForItsDrogue) {
+  // The main's altitude comes first, but it opens only after the drogue (at Mach 0.3 on the way
+  // down): at the drogue's deployment its condition has already held, so it opens right then.
+  scenario s = capsule_under_canopy();
+  s.parachutes = {{.name = "drogue",
+                   .drag_area_m2 = 1.0,
+                   .trigger = deploy_trigger::time,
+                   .trigger_level = 60.0},
+                  {.name = "main",
+                   .drag_area_m2 = 50.0,
+                   .trigger = deploy_trigger::altitude,
+                   .trigger_level = 28000.0}};
+  const auto r = run_trajectory(s, {.record_samples = false});
+  ASSERT_EQ(r.parachutes.size(), 2u);
+  EXPECT_NEAR(r.parachutes[0].deployed.time_s, 60.0, 1e-9);
+  EXPECT_EQ(r.parachutes[1].deployed.time_s, r.parachutes[0].deployed.time_s);
+  EXPECT_NE(find_event(r, "release_drogue"), nullptr);
+}
+
+}  // namespace
+}  // namespace reentry
