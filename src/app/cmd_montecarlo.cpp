@@ -18,12 +18,11 @@
 #include "app/montecarlo_mpi.hpp"
 #include "core/analysis/montecarlo.hpp"
 #include "core/analysis/montecarlo_summary.hpp"
-#include "core/units.hpp"
-#include "io/dispersion_file.hpp"
+#include "core/error.hpp"
 #include "io/montecarlo_output.hpp"
+#include "io/montecarlo_run.hpp"
 #include "io/ordered_runner.hpp"
 #include "io/output_file.hpp"
-#include "io/quantity.hpp"
 #include "io/scenario_file.hpp"
 #include "io/streamed_file.hpp"
 #include "io/trajectory_output.hpp"
@@ -112,54 +111,13 @@ class progress_bar {
   std::chrono::steady_clock::time_point m_last{};
 };
 
-// "4g", "4 g" or "4": multiples of standard gravity; or an acceleration, "39.2 m/s2".
-double parse_load_limit(const std::string& text) {
-  std::string_view t = text;
-  while (!t.empty() && (t.back() == ' ' || t.back() == '\t'))
-    t.remove_suffix(1);
-  if (!t.empty() && t.back() == 'g') {
-    std::string_view number = t.substr(0, t.size() - 1);
-    try {
-      return io::parse_quantity(number, io::dimensions::dimensionless, "--max-load");
-    } catch (const input_error&) {
-      // Not "<number>g": an acceleration below, or its error.
-    }
-  }
-  try {
-    return io::parse_quantity(t, io::dimensions::dimensionless, "--max-load");
-  } catch (const input_error&) {
-    return io::parse_quantity(t, io::dimensions::acceleration, "--max-load") /
-           units::standard_gravity;
-  }
-}
-
-analysis::limits parse_limits(const montecarlo_cli& o) {
-  analysis::limits l;
-  if (!o.max_load.empty())
-    l.max_load_g = parse_load_limit(o.max_load);
-  if (!o.max_heat_flux.empty())
-    l.max_heat_flux_w_m2 =
-        io::parse_quantity(o.max_heat_flux, io::dimensions::heat_flux, "--max-heat-flux");
-  if (!o.max_heat_load.empty())
-    l.max_heat_load_j_m2 =
-        io::parse_quantity(o.max_heat_load, io::dimensions::heat_load, "--max-heat-load");
-  return l;
-}
-
 int replay(const montecarlo_cli& o, const analysis::dispersion_plan& plan) {
   std::vector<double> inputs;
   const trajectory_result r = analysis::replay_sample(plan, o.seed, *o.replay, inputs);
   if (!o.out.empty())
     io::write_file_atomically(o.out, io::trajectory_csv(r));
   if (o.json) {
-    nlohmann::json j = io::summary_json(r, plan.nominal);
-    j["sample"] = *o.replay;
-    j["seed"] = o.seed;
-    nlohmann::json drawn = nlohmann::json::object();
-    for (std::size_t k = 0; k < inputs.size(); ++k)
-      drawn[analysis::value_column(plan.dispersions[k].target)] = inputs[k];
-    j["inputs"] = drawn;
-    fmt::print("{}\n", j.dump(2));
+    fmt::print("{}\n", io::montecarlo_replay_json(r, plan, o.seed, *o.replay, inputs).dump(2));
   } else {
     fmt::print("Sample {} of seed {}:\n", *o.replay, o.seed);
     for (std::size_t k = 0; k < inputs.size(); ++k)
@@ -175,11 +133,9 @@ int run_montecarlo(const montecarlo_cli& o) {
   std::vector<io::override_setting> overrides;
   for (const auto& text : o.set)
     overrides.push_back(io::parse_override(text));
-  scenario nominal = io::read_scenario(o.scenario_path, overrides);
-  std::vector<analysis::dispersion> dispersions = io::read_dispersions(o.scenario_path, nominal);
-  const analysis::dispersion_plan plan =
-      analysis::make_plan(std::move(nominal), std::move(dispersions));
-  const analysis::limits limits = parse_limits(o);
+  const analysis::dispersion_plan plan = io::read_montecarlo_plan(o.scenario_path, overrides);
+  const analysis::limits limits =
+      io::parse_montecarlo_limits(o.max_load, o.max_heat_flux, o.max_heat_load);
   if (o.replay)
     return replay(o, plan);
   if (o.samples == 0)

@@ -10,12 +10,12 @@
 
 #include "app/command_registry.hpp"
 #include "app/design_tool_support.hpp"
-#include "core/analysis/sweep_grid.hpp"
 #include "core/error.hpp"
 #include "io/design_inputs.hpp"
 #include "io/output_file.hpp"
 #include "io/parallel_for.hpp"
 #include "io/sweep_output.hpp"
+#include "io/sweep_run.hpp"
 
 namespace reentry::app {
 namespace {
@@ -31,56 +31,31 @@ struct sweep_cli {
 
 int run_sweep(const sweep_cli& o) {
   // Everything about the input is checked before the first point runs (exit 2 on error).
-  if (o.vary.empty() || o.vary.size() > 2) {
-    throw input_error(
-        fmt::format("sweep: give one or two --vary KEY=FROM:TO:STEP, not {}", o.vary.size()));
-  }
-  std::vector<io::sweep_vary> axes;
-  std::vector<io::varied_key> keys;
-  for (const auto& text : o.vary) {
-    axes.push_back(io::parse_sweep_vary(text));
-    keys.push_back(axes.back().key);
-  }
-  if (keys.size() == 2 && keys[0].key == keys[1].key)
-    throw input_error(fmt::format("sweep: {} is given to --vary twice", keys[0].key));
-  std::vector<io::override_setting> overrides;
-  for (const auto& text : o.set) {
-    overrides.push_back(io::parse_override(text));
-    for (const auto& k : keys) {
-      if (overrides.back().key == k.key) {
-        throw input_error(
-            fmt::format("--set {}: {} is also varied by --vary; give it once", text, k.key));
-      }
-    }
-  }
+  const io::sweep_request request = io::parse_sweep_request(o.vary, o.set);
+  const std::vector<io::varied_key>& keys = request.keys;
   if (o.json && o.out == "-")
     throw input_error("sweep: --json and --out - both write to stdout; choose one");
-  const io::scenario_source source(o.scenario_path, overrides);
-  std::vector<std::vector<double>> axis_values;
-  for (const auto& a : axes)
-    axis_values.push_back(analysis::axis_values(a.axis));
-  const std::vector<std::vector<double>> points = analysis::grid_points(axis_values);
+  const io::scenario_source source(o.scenario_path, request.overrides);
+  const std::vector<std::vector<double>> points = io::sweep_points(request);
 
   // The points, in parallel; each row stored at its index.
-  std::vector<io::sweep_row> rows(points.size());
   const std::size_t threads = io::thread_count(o.threads);
   const auto start = std::chrono::steady_clock::now();
-  std::size_t finished = 0;
+  io::sweep_run run;
   int stop_signal = 0;
   {
     const stop_on_signals signals;
     progress_bar progress("points", points.size());
-    finished = io::parallel_for(
-        points.size(),
-        [&](std::size_t i) {
-          rows[i] = io::run_sweep_point(source, keys, io::tidy_values(points[i]));
-        },
-        {.threads = threads,
-         .stop = &stop_on_signals::flag(),
-         .progress = [&](std::size_t done, std::size_t) { progress.update(done); }});
+    run =
+        io::run_sweep(source, request, points,
+                      {.threads = threads,
+                       .stop = &stop_on_signals::flag(),
+                       .progress = [&](std::size_t done, std::size_t) { progress.update(done); }});
     progress.finish();
     stop_signal = stop_on_signals::signal_number();
   }
+  const std::vector<io::sweep_row>& rows = run.rows;
+  const std::size_t finished = run.finished;
   const double elapsed_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 

@@ -308,6 +308,18 @@ scenario_source::scenario_source(std::string path, std::vector<override_setting>
     m_base_directory = ".";
 }
 
+scenario_source scenario_source::from_text(std::string text, std::string file_name,
+                                           std::string base_directory,
+                                           std::vector<override_setting> overrides) {
+  scenario_source s;
+  s.m_path = std::move(file_name);
+  s.m_text = std::move(text);
+  s.m_base_directory = std::move(base_directory);
+  s.m_overrides = std::move(overrides);
+  s.m_base = parse_scenario(s.m_text, s.m_path, s.m_overrides, s.m_base_directory);
+  return s;
+}
+
 scenario scenario_source::build(const std::vector<override_setting>& extra) const {
   std::vector<override_setting> all = m_overrides;
   all.insert(all.end(), extra.begin(), extra.end());

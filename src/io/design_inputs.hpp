@@ -92,6 +92,12 @@ class scenario_source {
   // reported before any point runs). Throws input_error.
   scenario_source(std::string path, std::vector<override_setting> overrides);
 
+  // The same from scenario TOML text (the Python module's Scenario.from_toml): `file_name`
+  // names it in messages, relative paths in it are taken from `base_directory`.
+  static scenario_source from_text(std::string text, std::string file_name,
+                                   std::string base_directory,
+                                   std::vector<override_setting> overrides);
+
   [[nodiscard]] const scenario& base() const { return m_base; }
   [[nodiscard]] const std::vector<override_setting>& overrides() const { return m_overrides; }
 
@@ -99,6 +105,8 @@ class scenario_source {
   [[nodiscard]] scenario build(const std::vector<override_setting>& extra) const;
 
  private:
+  scenario_source() = default;
+
   std::string m_path;
   std::string m_text;
   std::string m_base_directory;

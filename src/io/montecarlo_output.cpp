@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include "core/units.hpp"
+#include "io/trajectory_output.hpp"
 
 namespace reentry::io {
 namespace {
@@ -146,6 +147,19 @@ std::string montecarlo_summary_text(const analysis::summary_accumulator& summary
              l.max_heat_flux_w_m2.value_or(0.0));
   limit_line("heat load [J/m2]", summary.heat_load_limit(), l.max_heat_load_j_m2.value_or(0.0));
   return out;
+}
+
+nlohmann::json montecarlo_replay_json(const trajectory_result& r,
+                                      const analysis::dispersion_plan& plan, std::uint64_t seed,
+                                      std::uint64_t index, const std::vector<double>& inputs) {
+  nlohmann::json j = summary_json(r, plan.nominal);
+  j["sample"] = index;
+  j["seed"] = seed;
+  nlohmann::json drawn = nlohmann::json::object();
+  for (std::size_t k = 0; k < inputs.size(); ++k)
+    drawn[analysis::value_column(plan.dispersions[k].target)] = inputs[k];
+  j["inputs"] = drawn;
+  return j;
 }
 
 }  // namespace reentry::io

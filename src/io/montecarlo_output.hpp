@@ -7,10 +7,12 @@
 
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include "core/analysis/dispersion.hpp"
 #include "core/analysis/montecarlo.hpp"
 #include "core/analysis/montecarlo_summary.hpp"
+#include "core/entry/trajectory.hpp"
 
 namespace reentry::io {
 
@@ -35,5 +37,11 @@ nlohmann::json montecarlo_summary_json(const analysis::summary_accumulator& summ
 std::string montecarlo_summary_text(const analysis::summary_accumulator& summary,
                                     const analysis::dispersion_plan& plan,
                                     const montecarlo_run_info& info);
+
+// `--replay i --json`: the run's summary (io::summary_json) with "sample", "seed" and "inputs"
+// (the drawn value of each dispersion by its CSV column, SI).
+nlohmann::json montecarlo_replay_json(const trajectory_result& r,
+                                      const analysis::dispersion_plan& plan, std::uint64_t seed,
+                                      std::uint64_t index, const std::vector<double>& inputs);
 
 }  // namespace reentry::io
