@@ -2,20 +2,29 @@
 // public API of core and io and does no physics (DESIGN.md): units are parsed by io, runs are
 // made by core, summaries are io's own JSON converted to Python objects. The GIL is released
 // while C++ computes; trajectory columns are handed to numpy as buffers owned by the arrays.
+#include <fmt/format.h>
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <algorithm>
+#include <atomic>
+#include <chrono>
 #include <cmath>
+#include <condition_variable>
+#include <exception>
+#include <limits>
 #include <memory>
+#include <mutex>
 #include <nlohmann/json.hpp>
-
 #include <optional>
 #include <string>
+#include <thread>
 #include <utility>
 #include <vector>
-#include "io/deorbit_output.hpp"
 
+#include "core/analysis/montecarlo.hpp"
+#include "core/analysis/montecarlo_summary.hpp"
 #include "core/constants.hpp"
 #include "core/entry/scenario.hpp"
 #include "core/entry/trajectory.hpp"
@@ -23,9 +32,18 @@
 #include "core/orbit/deorbit.hpp"
 #include "core/units.hpp"
 #include "io/atmosphere_factory.hpp"
+#include "io/corridor_output.hpp"
+#include "io/corridor_run.hpp"
 #include "io/deorbit_output.hpp"
+#include "io/design_inputs.hpp"
+#include "io/montecarlo_output.hpp"
+#include "io/montecarlo_run.hpp"
+#include "io/ordered_runner.hpp"
 #include "io/quantity.hpp"
 #include "io/scenario_file.hpp"
+#include "io/streamed_file.hpp"
+#include "io/sweep_output.hpp"
+#include "io/sweep_run.hpp"
 #include "io/trajectory_output.hpp"
 
 namespace py = pybind11;
@@ -112,15 +130,21 @@ std::string override_text(const py::handle& value) {
   return py::repr(value).cast<std::string>();
 }
 
-std::vector<io::override_setting> overrides_from(const std::optional<py::dict>& set) {
-  std::vector<io::override_setting> out;
+// The texts `--set key=value` would carry, in the dict's order.
+std::vector<std::string> set_texts(const std::optional<py::dict>& set) {
+  std::vector<std::string> out;
   if (!set)
     return out;
-  for (const auto& [key, value] : *set) {
-    // The same parser as --set, so a bad key is refused with the CLI's message.
-    out.push_back(
-        io::parse_override(py::str(key).cast<std::string>() + "=" + override_text(value)));
-  }
+  for (const auto& [key, value] : *set)
+    out.push_back(py::str(key).cast<std::string>() + "=" + override_text(value));
+  return out;
+}
+
+std::vector<io::override_setting> overrides_from(const std::optional<py::dict>& set) {
+  std::vector<io::override_setting> out;
+  // The same parser as --set, so a bad key is refused with the CLI's message.
+  for (const auto& text : set_texts(set))
+    out.push_back(io::parse_override(text));
   return out;
 }
 
@@ -211,25 +235,13 @@ struct run_output {
   py::list event;    // per row: the names of the events at that row, ';'-joined, or ""
 };
 
-std::shared_ptr<run_output> run(const py::object& what, const std::optional<py::dict>& set) {
-  const std::vector<io::override_setting> overrides = overrides_from(set);
-  auto out = std::make_shared<run_output>();
-  std::optional<scenario_handle> handle;
-  std::optional<std::string> path;
-  if (py::isinstance<scenario_handle>(what))
-    handle = what.cast<scenario_handle>();
-  else
-    path = py::str(py::module_::import("os").attr("fspath")(what)).cast<std::string>();
-
-  std::vector<std::vector<double>> values(std::size(k_columns));
+// The trajectory's columns, filled without the GIL (no Python objects are touched).
+struct trajectory_columns {
+  std::vector<std::vector<double>> values = std::vector<std::vector<double>>(std::size(k_columns));
   std::vector<std::optional<double>> mach;
-  nlohmann::json summary;
-  {
-    py::gil_scoped_release release;
-    out->scn = handle ? handle->with(overrides) : io::read_scenario(*path, overrides);
-    out->trajectory = run_trajectory(out->scn);
-    summary = io::summary_json(out->trajectory, out->scn);
-    const auto& samples = out->trajectory.samples;
+
+  explicit trajectory_columns(const trajectory_result& r) {
+    const auto& samples = r.samples;
     for (std::size_t c = 0; c < std::size(k_columns); ++c) {
       values[c].reserve(samples.size());
       for (const auto& s : samples)
@@ -239,11 +251,20 @@ std::shared_ptr<run_output> run(const py::object& what, const std::optional<py::
     for (const auto& s : samples)
       mach.push_back(s.mach);
   }
+};
+
+// The Python views of a finished run (with the GIL): `summary` is the JSON the CLI prints for it.
+std::shared_ptr<run_output> make_run_output(trajectory_result trajectory, scenario scn,
+                                            const nlohmann::json& summary,
+                                            trajectory_columns&& columns) {
+  auto out = std::make_shared<run_output>();
+  out->trajectory = std::move(trajectory);
+  out->scn = std::move(scn);
   out->summary = to_python(summary).cast<py::dict>();
   for (std::size_t c = 0; c < std::size(k_columns); ++c) {
-    out->columns[k_columns[c].name] = owning_array(std::move(values[c]));
+    out->columns[k_columns[c].name] = owning_array(std::move(columns.values[c]));
     if (std::string_view(k_columns[c].name) == "density_kg_m3") {
-      if (py::object m = optional_column(mach); !m.is_none())
+      if (py::object m = optional_column(columns.mach); !m.is_none())
         out->columns["mach"] = m;
     }
   }
@@ -262,6 +283,29 @@ std::shared_ptr<run_output> run(const py::object& what, const std::optional<py::
   for (auto& n : names)
     out->event.append(py::str(n));
   return out;
+}
+
+std::shared_ptr<run_output> run(const py::object& what, const std::optional<py::dict>& set) {
+  const std::vector<io::override_setting> overrides = overrides_from(set);
+  std::optional<scenario_handle> handle;
+  std::optional<std::string> path;
+  if (py::isinstance<scenario_handle>(what))
+    handle = what.cast<scenario_handle>();
+  else
+    path = py::str(py::module_::import("os").attr("fspath")(what)).cast<std::string>();
+
+  scenario scn;
+  trajectory_result trajectory;
+  nlohmann::json summary;
+  std::optional<trajectory_columns> columns;
+  {
+    py::gil_scoped_release release;
+    scn = handle ? handle->with(overrides) : io::read_scenario(*path, overrides);
+    trajectory = run_trajectory(scn);
+    summary = io::summary_json(trajectory, scn);
+    columns.emplace(trajectory);
+  }
+  return make_run_output(std::move(trajectory), std::move(scn), summary, std::move(*columns));
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -345,6 +389,324 @@ py::dict deorbit(const py::object& apogee, const py::object& perigee,
   return to_python(io::deorbit_json(r, c)).cast<py::dict>();
 }
 
+// ---------------------------------------------------------------------------------------------
+// The design tools: sweep, corridor, Monte Carlo. Each calls the io functions its command calls
+// (io/sweep_run.hpp, io/corridor_run.hpp, io/montecarlo_run.hpp), so its rows, its numbers and
+// its messages are the command's.
+
+// The scenario a design tool rebuilds for each point: a file (as the command reads it), or the
+// text of a Scenario made from TOML or a dict.
+struct scenario_input {
+  std::optional<std::string> path;
+  std::string text;
+  std::string name;  // the path, or the Scenario's name: for messages and the summary
+  std::string base_directory = ".";
+};
+
+scenario_input scenario_input_from(const py::object& what) {
+  if (py::isinstance<scenario_handle>(what)) {
+    const auto& h = what.cast<const scenario_handle&>();
+    if (h.path)
+      return {.path = h.path, .text = {}, .name = *h.path};
+    return {.path = std::nullopt,
+            .text = h.toml_text,
+            .name = h.file_name,
+            .base_directory = h.base_directory};
+  }
+  const std::string path =
+      py::str(py::module_::import("os").attr("fspath")(what)).cast<std::string>();
+  return {.path = path, .text = {}, .name = path};
+}
+
+io::scenario_source source_of(const scenario_input& in,
+                              std::vector<io::override_setting> overrides) {
+  if (in.path)
+    return {*in.path, std::move(overrides)};
+  return io::scenario_source::from_text(in.text, in.name, in.base_directory, std::move(overrides));
+}
+
+// `threads` as the commands take it: None is one per hardware thread (0 to io); otherwise the
+// range the command's --threads accepts, refused with CLI11's message.
+std::size_t threads_from(const std::optional<long long>& threads, long long lowest,
+                         long long highest) {
+  if (!threads)
+    return 0;
+  if (*threads < lowest || *threads > highest) {
+    throw input_error(
+        fmt::format("--threads: Value {} not in range {} to {}", *threads, lowest, highest));
+  }
+  return static_cast<std::size_t>(*threads);
+}
+
+// Runs `work` on a thread of its own with the GIL released, while this thread wakes every 100 ms
+// to let Python handle its signals: Ctrl-C raises KeyboardInterrupt only in the main thread and
+// only while it runs Python, so without this a long Monte Carlo could not be interrupted from a
+// notebook. On a signal `stop` is set (no new point or sample starts; those running finish), and
+// once `work` has returned the signal's exception (KeyboardInterrupt) is raised. An exception
+// from `work` is rethrown here.
+template <class Work>
+void run_interruptibly(std::atomic<bool>& stop, Work&& work) {
+  std::mutex m;
+  std::condition_variable cv;
+  bool done = false;
+  bool interrupted = false;
+  std::exception_ptr error;
+  {
+    py::gil_scoped_release release;
+    std::thread worker([&] {
+      try {
+        work();
+      } catch (...) {
+        error = std::current_exception();
+      }
+      {
+        std::lock_guard lock(m);
+        done = true;
+      }
+      cv.notify_all();
+    });
+    std::unique_lock lock(m);
+    while (!cv.wait_for(lock, std::chrono::milliseconds(100), [&] { return done; })) {
+      if (interrupted)
+        continue;
+      lock.unlock();
+      {
+        py::gil_scoped_acquire gil;
+        interrupted = PyErr_CheckSignals() != 0;  // the exception stays set until raised below
+      }
+      if (interrupted)
+        stop.store(true);
+      lock.lock();
+    }
+    lock.unlock();
+    worker.join();
+  }
+  if (interrupted)
+    throw py::error_already_set();
+  if (error)
+    std::rethrow_exception(error);
+}
+
+// The scalar fields of JSON rows as columns, named as in the rows, in the order they first
+// appear: numbers as a float64 array (a numpy.ma.MaskedArray masked where a row has none or
+// null), strings as a list of str (None where a row has none). A field undefined in every row,
+// or holding lists or objects (a run's events), is left to the rows. Nothing is named here, so a
+// field io adds to the rows becomes a column by itself.
+py::dict json_columns(const nlohmann::json& rows) {
+  std::vector<std::string> names;
+  for (const auto& row : rows) {
+    for (const auto& [key, value] : row.items()) {
+      if (std::find(names.begin(), names.end(), key) == names.end())
+        names.push_back(key);
+    }
+  }
+  py::dict out;
+  for (const auto& name : names) {
+    enum class kind { undefined, number, text, other } k = kind::undefined;
+    for (const auto& row : rows) {
+      const auto it = row.find(name);
+      if (it == row.end() || it->is_null())
+        continue;
+      const kind here = it->is_number() ? kind::number : it->is_string() ? kind::text : kind::other;
+      k = k == kind::undefined || k == here ? here : kind::other;
+    }
+    if (k == kind::number) {
+      std::vector<std::optional<double>> values;
+      values.reserve(rows.size());
+      for (const auto& row : rows) {
+        const auto it = row.find(name);
+        const bool defined = it != row.end() && it->is_number() && std::isfinite(it->get<double>());
+        values.push_back(defined ? std::optional<double>(it->get<double>()) : std::nullopt);
+      }
+      if (py::object c = optional_column(values); !c.is_none())
+        out[py::str(name)] = c;
+    } else if (k == kind::text) {
+      py::list values;
+      for (const auto& row : rows) {
+        const auto it = row.find(name);
+        values.append(it != row.end() && it->is_string()
+                          ? py::object(py::str(it->get_ref<const std::string&>()))
+                          : py::object(py::none()));
+      }
+      out[py::str(name)] = values;
+    }
+  }
+  return out;
+}
+
+// A sweep's rows as io holds them (for the CSV and the table) and their Python views.
+struct sweep_output {
+  std::vector<io::varied_key> keys;
+  std::vector<io::sweep_row> rows;
+  py::list rows_json;  // the rows of `reentry sweep --json`
+  py::dict columns;
+};
+
+std::shared_ptr<sweep_output> sweep(const py::object& what, const std::vector<std::string>& vary,
+                                    const std::optional<py::dict>& set,
+                                    const std::optional<long long>& threads) {
+  const std::size_t thread_count = threads_from(threads, 1, 1024);
+  const io::sweep_request request = io::parse_sweep_request(vary, set_texts(set));
+  const scenario_input in = scenario_input_from(what);
+  auto out = std::make_shared<sweep_output>();
+  out->keys = request.keys;
+  nlohmann::json rows;
+  std::atomic<bool> stop{false};
+  run_interruptibly(stop, [&] {
+    const io::scenario_source source = source_of(in, request.overrides);
+    const std::vector<std::vector<double>> points = io::sweep_points(request);
+    out->rows =
+        io::run_sweep(source, request, points, {.threads = thread_count, .stop = &stop}).rows;
+    rows = std::move(io::sweep_json(out->keys, out->rows)["rows"]);
+  });
+  out->rows_json = to_python(rows).cast<py::list>();
+  out->columns = json_columns(rows);
+  return out;
+}
+
+py::dict corridor(const py::object& what, const io::corridor_arguments& arguments,
+                  const std::optional<long long>& threads) {
+  const std::size_t thread_count = threads_from(threads, 1, 1024);
+  if (arguments.points < 2 || arguments.points > 100000) {
+    throw input_error(fmt::format("--points: Value {} not in range 2 to 100000", arguments.points));
+  }
+  io::corridor_setup setup = io::parse_corridor_arguments(arguments);
+  const scenario_input in = scenario_input_from(what);
+  nlohmann::json j;
+  {
+    // The search is short (59 runs for the Freeflyer) and has no stop: not interruptible.
+    py::gil_scoped_release release;
+    const io::scenario_source source = source_of(in, setup.overrides);
+    io::check_corridor_scenario(setup.request, source, in.name);
+    j = io::corridor_json(setup.request, io::run_corridor(source, setup.request, thread_count));
+  }
+  return to_python(j).cast<py::dict>();
+}
+
+// A numpy array of another element type owning its vector (sample indices).
+template <class T>
+py::array_t<T> owning_array_of(std::vector<T>&& values) {
+  auto* heap = new std::vector<T>(std::move(values));
+  py::capsule owner(heap, [](void* p) { delete static_cast<std::vector<T>*>(p); });
+  return py::array_t<T>(static_cast<py::ssize_t>(heap->size()), heap->data(), owner);
+}
+
+analysis::dispersion_plan plan_of(const scenario_input& in,
+                                  const std::vector<io::override_setting>& overrides) {
+  if (in.path)
+    return io::read_montecarlo_plan(*in.path, overrides);
+  return io::parse_montecarlo_plan(in.text, in.name, overrides, in.base_directory);
+}
+
+// The per-sample columns of the CSV `reentry montecarlo --out` writes, gathered in sample order,
+// the results as io's row writer takes them (io::montecarlo_result_values): the CSV's doubles.
+struct montecarlo_columns {
+  std::vector<std::int64_t> sample;
+  std::vector<std::vector<double>> inputs;  // one per dispersion
+  std::vector<std::vector<double>> results =
+      std::vector<std::vector<double>>(io::montecarlo_result_columns.size());
+  std::vector<analysis::sample_outcome> outcome;
+
+  void add(const analysis::sample_result& r) {
+    sample.push_back(static_cast<std::int64_t>(r.index));
+    inputs.resize(r.inputs.size());
+    for (std::size_t k = 0; k < r.inputs.size(); ++k)
+      inputs[k].push_back(r.inputs[k]);
+    outcome.push_back(r.end);
+    const auto values = io::montecarlo_result_values(r);
+    for (std::size_t c = 0; c < values.size(); ++c)
+      results[c].push_back(values[c]);
+  }
+};
+
+struct montecarlo_text_arguments {
+  std::string max_load, max_heat_flux, max_heat_load, out;
+};
+
+py::dict montecarlo(const py::object& what, std::size_t samples, std::uint64_t seed,
+                    const std::optional<long long>& threads, const montecarlo_text_arguments& a,
+                    const std::optional<py::dict>& set) {
+  const std::size_t thread_count = threads_from(threads, 0, std::numeric_limits<unsigned>::max());
+  const std::vector<io::override_setting> overrides = overrides_from(set);
+  const scenario_input in = scenario_input_from(what);
+  std::optional<analysis::dispersion_plan> plan;
+  std::optional<analysis::summary_accumulator> summary;
+  montecarlo_columns columns;
+  io::montecarlo_run_info info;
+  std::atomic<bool> stop{false};
+  run_interruptibly(stop, [&] {
+    // In the command's order, so that of two errors the same one is reported.
+    plan.emplace(plan_of(in, overrides));
+    const analysis::limits limits =
+        io::parse_montecarlo_limits(a.max_load, a.max_heat_flux, a.max_heat_load);
+    if (samples == 0)
+      throw input_error("--samples: give the number of samples, e.g. --samples 1000");
+    info = {.scenario = in.name,
+            .seed = seed,
+            .requested = samples,
+            .interrupted = false,
+            .threads = io::resolve_threads(static_cast<unsigned>(thread_count)),
+            .processes = 1};
+    summary.emplace(limits, samples);
+    std::optional<io::streamed_file> csv;
+    if (!a.out.empty()) {
+      csv.emplace(a.out);
+      csv->write(io::montecarlo_csv_header(*plan));
+    }
+    // The command's loop without MPI (app/montecarlo_mpi.cpp, run_distributed on one process).
+    (void)io::run_ordered(
+        samples, [&](std::size_t i) { return analysis::run_sample(*plan, seed, i); },
+        [&](analysis::sample_result&& r) {
+          if (csv)
+            csv->write(io::montecarlo_csv_row(r));
+          summary->add(r);
+          columns.add(r);
+        },
+        {.threads = info.threads, .window = 0, .stop = &stop});
+    info.interrupted = summary->finished() < samples;
+    if (csv)
+      csv->finish();  // also after an interrupt: the finished rows, as the command leaves them
+  });
+  py::dict cols;
+  cols["sample"] = owning_array_of(std::move(columns.sample));
+  for (std::size_t k = 0; k < plan->dispersions.size(); ++k) {
+    cols[py::str(analysis::value_column(plan->dispersions[k].target))] = owning_array(
+        k < columns.inputs.size() ? std::move(columns.inputs[k]) : std::vector<double>());
+  }
+  py::list outcome;
+  for (const auto o : columns.outcome)
+    outcome.append(py::str(analysis::to_string(o)));
+  cols["outcome"] = py::module_::import("numpy").attr("array")(outcome, py::arg("dtype") = "U");
+  for (std::size_t c = 0; c < io::montecarlo_result_columns.size(); ++c)
+    cols[io::montecarlo_result_columns[c]] = owning_array(std::move(columns.results[c]));
+  py::dict out;
+  out["summary"] = to_python(io::montecarlo_summary_json(*summary, *plan, info));
+  out["columns"] = cols;
+  return out;
+}
+
+// `reentry montecarlo --replay i`: sample i alone, flown in full. The summary is the command's
+// --json (the run's summary with sample, seed and inputs).
+std::shared_ptr<run_output> montecarlo_replay(const py::object& what, std::uint64_t index,
+                                              std::uint64_t seed,
+                                              const std::optional<py::dict>& set) {
+  const std::vector<io::override_setting> overrides = overrides_from(set);
+  const scenario_input in = scenario_input_from(what);
+  std::optional<analysis::dispersion_plan> plan;
+  trajectory_result trajectory;
+  nlohmann::json summary;
+  std::optional<trajectory_columns> columns;
+  {
+    py::gil_scoped_release release;
+    plan.emplace(plan_of(in, overrides));
+    std::vector<double> inputs;
+    trajectory = analysis::replay_sample(*plan, seed, index, inputs);
+    summary = io::montecarlo_replay_json(trajectory, *plan, seed, index, inputs);
+    columns.emplace(trajectory);
+  }
+  return make_run_output(std::move(trajectory), plan->nominal, summary, std::move(*columns));
+}
+
 }  // namespace
 }  // namespace reentry::python
 
@@ -385,6 +747,59 @@ PYBIND11_MODULE(_reentry, m) {
           py::arg("english") = false);
 
   m.def("run", &run, py::arg("scenario"), py::arg("set") = std::nullopt);
+
+  py::class_<sweep_output, std::shared_ptr<sweep_output>>(m, "SweepOutput")
+      .def_readonly("rows", &sweep_output::rows_json)
+      .def_readonly("columns", &sweep_output::columns)
+      .def_property_readonly("keys",
+                             [](const sweep_output& s) {
+                               std::vector<std::string> names;
+                               for (const auto& k : s.keys)
+                                 names.push_back(k.column);
+                               return names;
+                             })
+      .def("csv", [](const sweep_output& s) { return reentry::io::sweep_csv(s.keys, s.rows); })
+      .def("table", [](const sweep_output& s) { return reentry::io::sweep_table(s.keys, s.rows); });
+  m.def("sweep", &sweep, py::arg("scenario"), py::arg("vary"), py::arg("set") = std::nullopt,
+        py::arg("threads") = std::nullopt);
+  m.def(
+      "corridor",
+      [](const py::object& what, const std::string& key, const std::string& within,
+         const std::string& max_load, const std::string& max_heat_flux,
+         const std::string& max_heat_load, const std::string& tolerance, std::size_t points,
+         const std::optional<long long>& threads, const std::optional<py::dict>& set) {
+        return corridor(what,
+                        {.key = key,
+                         .within = within,
+                         .max_load = max_load,
+                         .max_heat_flux = max_heat_flux,
+                         .max_heat_load = max_heat_load,
+                         .tolerance = tolerance,
+                         .points = points,
+                         .set = set_texts(set)},
+                        threads);
+      },
+      py::arg("scenario"), py::arg("vary"), py::arg("within"), py::arg("max_load"),
+      py::arg("max_heat_flux"), py::arg("max_heat_load"), py::arg("tolerance"), py::arg("points"),
+      py::arg("threads"), py::arg("set"));
+  m.def(
+      "montecarlo",
+      [](const py::object& what, std::size_t samples, std::uint64_t seed,
+         const std::optional<long long>& threads, const std::string& max_load,
+         const std::string& max_heat_flux, const std::string& max_heat_load,
+         const std::optional<py::dict>& set, const std::string& out) {
+        return montecarlo(what, samples, seed, threads,
+                          {.max_load = max_load,
+                           .max_heat_flux = max_heat_flux,
+                           .max_heat_load = max_heat_load,
+                           .out = out},
+                          set);
+      },
+      py::arg("scenario"), py::arg("samples"), py::arg("seed"), py::arg("threads"),
+      py::arg("max_load"), py::arg("max_heat_flux"), py::arg("max_heat_load"), py::arg("set"),
+      py::arg("out"));
+  m.def("montecarlo_replay", &montecarlo_replay, py::arg("scenario"), py::arg("sample"),
+        py::arg("seed"), py::arg("set") = std::nullopt);
   m.def("atmosphere", &atmosphere, py::arg("model"), py::arg("altitudes"), py::arg("table") = "",
         py::arg("surface_density") = std::nullopt, py::arg("scale_height") = std::nullopt);
   m.def("deorbit", &deorbit, py::arg("apogee"), py::arg("perigee"), py::arg("entry_altitude"),

@@ -8,15 +8,23 @@ command line's message.
     import reentry
     r = reentry.run("examples/freeflyer-3deg.toml", set={"entry.flight_path_angle": "-5 deg"})
     r.summary["max_load_g"], r.altitude_m, r.load_g
+    s = reentry.sweep("examples/freeflyer-3deg.toml",
+                      vary={"entry.flight_path_angle": "-1deg:-10deg:0.25deg"})
+    c = reentry.corridor("examples/freeflyer-3deg.toml", vary="entry.flight_path_angle",
+                         max_load="4 g")
+    m = reentry.montecarlo("examples/freeflyer-montecarlo.toml", samples=200, seed=7)
 """
 
 import json as _json
 import math as _math
 
+import numbers as _numbers
+
 from ._reentry import InputError, RunOutput, Scenario
 from . import _reentry
 
-__all__ = ["InputError", "Scenario", "Result", "run", "atmosphere", "deorbit", "to_toml"]
+__all__ = ["InputError", "Scenario", "Result", "Sweep", "MonteCarlo", "run", "sweep", "corridor",
+           "montecarlo", "montecarlo_replay", "atmosphere", "deorbit", "to_toml"]
 
 
 def _toml_value(value, where):
@@ -160,3 +168,208 @@ def deorbit(apogee, perigee, entry_altitude, flight_path_angle, entry_velocity=N
     ``reentry deorbit --json`` prints (SI keys)."""
     return _reentry.deorbit(apogee, perigee, entry_altitude, flight_path_angle, entry_velocity,
                             constants)
+
+
+# ---------------------------------------------------------------------------------------------
+# The design tools (docs/design-tools.md, docs/montecarlo.md): the same io code as the commands.
+
+def _scenario_arg(scenario):
+    return _scenario_from_dict(scenario) if isinstance(scenario, dict) else scenario
+
+
+def _threads(threads):
+    if threads is None:
+        return None
+    if isinstance(threads, bool) or not isinstance(threads, _numbers.Integral):
+        raise InputError(f"threads = {threads!r}: expected a whole number of threads, or None "
+                         "for one per hardware thread")
+    return int(threads)
+
+
+def _option_text(value, what):
+    """An option's text as typed on the command line: a str as it is, a number as its repr
+    (then taken in the option's default unit, as a bare number is there)."""
+    if value is None:
+        return ""
+    if isinstance(value, str):
+        return value
+    if isinstance(value, _numbers.Real) and not isinstance(value, bool):
+        return repr(float(value)) if not isinstance(value, _numbers.Integral) else str(int(value))
+    raise InputError(f"{what} = {value!r}: expected a str with its unit or a number")
+
+
+def _vary_texts(vary):
+    """`--vary` texts from {"key": "FROM:TO:STEP"}, "KEY=FROM:TO:STEP" or a list of either."""
+    if isinstance(vary, dict):
+        out = []
+        for k, v in vary.items():
+            if isinstance(v, (list, tuple)):
+                v = ":".join(_option_text(x, f"vary[{k!r}]") for x in v)
+            out.append(f"{k}={_option_text(v, f'vary[{k!r}]')}")
+        return out
+    if isinstance(vary, str):
+        return [vary]
+    return [x for v in vary for x in _vary_texts(v)]
+
+
+class _Columns:
+    """Columns by name as attributes or items; ``columns`` lists the names."""
+
+    def _column_dict(self):
+        raise NotImplementedError
+
+    @property
+    def columns(self):
+        return list(self._column_dict().keys())
+
+    def __getitem__(self, name):
+        return self._column_dict()[name]
+
+    def __getattr__(self, name):
+        if name.startswith("_"):
+            raise AttributeError(name)
+        try:
+            return self._column_dict()[name]
+        except KeyError:
+            raise AttributeError(f"no column {name!r}; the columns are {self.columns}") from None
+
+    def __dir__(self):
+        return sorted(set(super().__dir__()) | set(self._column_dict().keys()))
+
+
+class Sweep(_Columns):
+    """A sweep: ``rows`` (the list ``reentry sweep --json`` prints under "rows", one dict per
+    point in grid order), and every scalar field of the rows as a column: numbers as float64
+    numpy arrays (a numpy.ma.MaskedArray masked at invalid points, which have no results), strings
+    (``outcome``, ``end_cause``, ``message``) as lists with None where a row has none. ``keys``
+    names the varied columns ("entry.flight_path_angle_deg"). ``csv()`` is the text
+    ``reentry sweep --out`` writes, ``table()`` the table it prints."""
+
+    def __init__(self, native):
+        self._native = native
+
+    def _column_dict(self):
+        return self._native.columns
+
+    @property
+    def rows(self):
+        return self._native.rows
+
+    @property
+    def keys(self):
+        return self._native.keys
+
+    def __len__(self):
+        return len(self._native.rows)
+
+    def csv(self):
+        return self._native.csv()
+
+    def table(self):
+        return self._native.table()
+
+    def __repr__(self):
+        return f"<reentry.Sweep over {', '.join(self.keys)}: {len(self)} points>"
+
+
+class MonteCarlo(_Columns):
+    """A Monte Carlo: ``summary`` (the dict ``reentry montecarlo --json`` prints) and the
+    per-sample columns of the CSV ``reentry montecarlo --out`` writes, named as its header, in
+    sample order: ``sample`` (int64), one float64 array per dispersion (the applied value, SI),
+    ``outcome`` (a numpy array of str), ``peak_load_g``, ..., ``downrange_m``. The doubles are the
+    CSV's (the CSV prints each as the shortest text that reads back as the same double)."""
+
+    def __init__(self, native):
+        self._summary = native["summary"]
+        self._columns = native["columns"]
+
+    def _column_dict(self):
+        return self._columns
+
+    @property
+    def summary(self):
+        return self._summary
+
+    @property
+    def flown(self):
+        """A boolean mask of the samples that flew (not no_entry or invalid_input)."""
+        import numpy as np
+        return ~np.isin(self._columns["outcome"], ["no_entry", "invalid_input"])
+
+    def __len__(self):
+        return len(self._columns["sample"])
+
+    def __repr__(self):
+        s = self._summary
+        return (f"<reentry.MonteCarlo {s['scenario']!r}: {s['samples_finished']} samples, "
+                f"seed {s['seed']}>")
+
+
+def sweep(scenario, vary, threads=None, set=None):
+    """Runs the scenario over a grid of one or two keys, as ``reentry sweep`` does.
+
+    ``vary``: {"entry.flight_path_angle": "-1deg:-10deg:0.25deg"} (FROM:TO:STEP with units, or a
+    tuple of the three), or the text of ``--vary`` ("KEY=FROM:TO:STEP"), or a list of those; two
+    keys make the full grid, the first varying slowest. ``threads``: None for one per hardware
+    thread, else 1 to 1024. ``set``: overrides for every point, as ``run``'s. Returns a Sweep. An
+    invalid point (an angle the deorbit burn cannot reach) is a row with outcome "invalid" and a
+    message; bad input raises InputError with the command's message. The GIL is released while it
+    runs; Ctrl-C stops it (KeyboardInterrupt, once the points running have finished)."""
+    return Sweep(_reentry.sweep(_scenario_arg(scenario), _vary_texts(vary), set,
+                                _threads(threads)))
+
+
+def corridor(scenario, vary, within=None, max_load=None, max_heat_flux=None, max_heat_load=None,
+             tolerance=None, points=41, threads=None, set=None):
+    """The interval of ``vary`` (a numeric scenario key) in which the vehicle is captured and
+    within every limit given, as ``reentry corridor`` finds it. Returns the dict
+    ``reentry corridor --json`` prints: key, unit, lower, upper, lower_reason, upper_reason,
+    empty, width, runs, tolerance, within, scan_points, intervals, limits, lower_bound,
+    upper_bound, closest, scan.
+
+    ``within``: "FROM:TO" or a pair (default -0.5deg:-20deg for entry.flight_path_angle);
+    ``max_load``: "4 g", "4g" or 4; ``max_heat_flux``: "500 kW/m2"; ``max_heat_load``:
+    "100 MJ/m2"; ``tolerance``: in the key's unit (a number) or with a unit ("0.001 deg"),
+    default 0.001; ``points``: the coarse scan, 2 to 100000."""
+    if isinstance(within, (list, tuple)):
+        within = ":".join(_option_text(v, "within") for v in within)
+    if isinstance(points, bool) or not isinstance(points, _numbers.Integral) or points < 0:
+        raise InputError(f"points = {points!r}: expected a whole number from 2 to 100000")
+    return _reentry.corridor(
+        _scenario_arg(scenario), str(vary), _option_text(within, "within"),
+        _option_text(max_load, "max_load"), _option_text(max_heat_flux, "max_heat_flux"),
+        _option_text(max_heat_load, "max_heat_load"),
+        "0.001" if tolerance is None else _option_text(tolerance, "tolerance"), int(points),
+        _threads(threads), set)
+
+
+def montecarlo(scenario, samples, seed=1, threads=None, max_load=None, max_heat_flux=None,
+               max_heat_load=None, set=None, out=None):
+    """Samples the scenario's [dispersions] ``samples`` times, as ``reentry montecarlo`` does:
+    sample i is a pure function of (seed, i), so the rows are the command's for the same seed
+    whatever the number of threads. Returns a MonteCarlo (``summary`` and per-sample columns).
+
+    ``seed``: an unsigned 64-bit integer; ``threads``: None or 0 for every core; ``max_load``
+    ("4 g", 4, "39.2 m/s2"), ``max_heat_flux``, ``max_heat_load``: limits whose breaking
+    fractions the summary reports; ``out``: also write the per-sample CSV there (as ``--out``:
+    FILE.partial while it runs). Ctrl-C stops it: no new sample starts, ``out`` keeps the finished
+    rows, and KeyboardInterrupt is raised. The GIL is released while it runs."""
+    for name, v in (("samples", samples), ("seed", seed)):
+        if isinstance(v, bool) or not isinstance(v, _numbers.Integral) or v < 0:
+            raise InputError(f"{name} = {v!r}: expected a whole number >= 0")
+    import os
+    return MonteCarlo(_reentry.montecarlo(
+        _scenario_arg(scenario), int(samples), int(seed), _threads(threads),
+        _option_text(max_load, "max_load"), _option_text(max_heat_flux, "max_heat_flux"),
+        _option_text(max_heat_load, "max_heat_load"), set, "" if out is None else os.fspath(out)))
+
+
+def montecarlo_replay(scenario, sample, seed=1, set=None):
+    """Flies one Monte Carlo sample alone, in full (``reentry montecarlo --replay``): the same
+    draws as in the whole run. Returns a Result whose summary is the command's ``--json`` (the
+    run's summary with "sample", "seed" and "inputs"). A sample that does not fly raises
+    InputError saying why."""
+    for name, v in (("sample", sample), ("seed", seed)):
+        if isinstance(v, bool) or not isinstance(v, _numbers.Integral) or v < 0:
+            raise InputError(f"{name} = {v!r}: expected a whole number >= 0")
+    return Result(_reentry.montecarlo_replay(_scenario_arg(scenario), int(sample), int(seed), set))

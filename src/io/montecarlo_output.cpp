@@ -44,25 +44,38 @@ nlohmann::json limit_json(const analysis::limit_result& l, double limit) {
 
 }  // namespace
 
+std::array<double, montecarlo_result_columns.size()> montecarlo_result_values(
+    const analysis::sample_result& r) {
+  return {r.peak_load_g,
+          r.peak_load_altitude_m,
+          r.peak_load_time_s,
+          r.peak_heat_flux_w_m2,
+          r.heat_load_j_m2,
+          r.end_velocity_m_s,
+          r.end_latitude_rad * to_deg,
+          r.end_longitude_rad * to_deg,
+          r.downrange_m};
+}
+
 std::string montecarlo_csv_header(const analysis::dispersion_plan& plan) {
   std::string h = "sample";
   for (const analysis::dispersion& d : plan.dispersions)
     h += "," + analysis::value_column(d.target);
-  h += ",outcome,peak_load_g,peak_load_altitude_m,peak_load_time_s,peak_heat_flux_w_m2,"
-       "heat_load_j_m2,end_velocity_m_s,end_latitude_deg,end_longitude_deg,downrange_m\n";
-  return h;
+  h += ",outcome";
+  for (const char* c : montecarlo_result_columns)
+    h += std::string(",") + c;
+  return h + "\n";
 }
 
 std::string montecarlo_csv_row(const analysis::sample_result& r) {
   std::string row = fmt::format("{}", r.index);
   for (double v : r.inputs)
     row += "," + number(v);
-  row += fmt::format(
-      ",{},{},{},{},{},{},{},{},{},{}\n", analysis::to_string(r.end), number(r.peak_load_g),
-      number(r.peak_load_altitude_m), number(r.peak_load_time_s), number(r.peak_heat_flux_w_m2),
-      number(r.heat_load_j_m2), number(r.end_velocity_m_s), number(r.end_latitude_rad * to_deg),
-      number(r.end_longitude_rad * to_deg), number(r.downrange_m));
-  return row;
+  row += ",";
+  row += analysis::to_string(r.end);
+  for (double v : montecarlo_result_values(r))
+    row += "," + number(v);
+  return row + "\n";
 }
 
 nlohmann::json montecarlo_summary_json(const analysis::summary_accumulator& summary,

@@ -5,6 +5,7 @@
 // every key) or text.
 #include <nlohmann/json.hpp>
 
+#include <array>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -15,6 +16,15 @@
 #include "core/entry/trajectory.hpp"
 
 namespace reentry::io {
+
+// The columns of a row after `outcome`, in the CSV's order, and a sample's values of them (the
+// angles in degrees, computed once here so the CSV and the Python module hold the same doubles).
+inline constexpr std::array<const char*, 9> montecarlo_result_columns = {
+    "peak_load_g",         "peak_load_altitude_m", "peak_load_time_s",
+    "peak_heat_flux_w_m2", "heat_load_j_m2",       "end_velocity_m_s",
+    "end_latitude_deg",    "end_longitude_deg",    "downrange_m"};
+std::array<double, montecarlo_result_columns.size()> montecarlo_result_values(
+    const analysis::sample_result& r);
 
 // The header line (with its newline).
 std::string montecarlo_csv_header(const analysis::dispersion_plan& plan);
