@@ -2,7 +2,7 @@
 python3-matplotlib), for `reentry plot`, `reentry run --plot`, `reentry compare` and
 `reentry report` (docs/python.md). Presentation only: the numbers come from the files.
 
-    python3 -m reentry_plot plot RESULT.csv -o FILE.png|svg
+    python3 -m reentry_plot plot RESULT.csv -o FILE.png|svg      (a trajectory, LOAD.DAT or Monte Carlo CSV)
     python3 -m reentry_plot compare RUN.csv FLIGHT.csv --x altitude --y velocity [-o FILE.png] [--json]
     python3 -m reentry_plot report --csv RESULT.csv --summary SUMMARY.json -o report.html
 """
@@ -35,11 +35,12 @@ LOAD_DAT_COLUMNS = ["altitude_ft", "load_thesis_g", "velocity_ft_s", "flight_pat
 class Table:
     """Columns of numbers by name (numpy arrays), the events per row, and what the file is."""
 
-    def __init__(self, path, columns, events, legacy):
+    def __init__(self, path, columns, events, legacy, text=None):
         self.path = path
         self.columns = columns
         self.events = events
         self.legacy = legacy
+        self.text = text or {}  # the columns of words (a Monte Carlo's outcome), as lists of str
 
     def __len__(self):
         return len(next(iter(self.columns.values()))) if self.columns else 0
@@ -64,6 +65,11 @@ class Table:
             return True
         except PlotError:
             return False
+
+
+# Columns of words, not numbers: a trajectory's events, a Monte Carlo's or a sweep's outcome, a
+# sweep's message.
+_TEXT_COLUMNS = ("event", "outcome", "message")
 
 
 def _number(text, path, line, name):
@@ -104,22 +110,22 @@ def read_table(path):
         return Table(path, columns, [""] * len(rows), legacy=True)
     reader = csv.reader(io.StringIO(text))
     header = [h.strip() for h in next(reader)]
-    values = {h: [] for h in header if h != "event"}
-    events = []
+    words = {h: [] for h in header if h in _TEXT_COLUMNS}
+    values = {h: [] for h in header if h not in _TEXT_COLUMNS}
     for n, row in enumerate(reader, 2):
         if not row:
             continue
         if len(row) != len(header):
             raise PlotError(f"{path}:{n}: {len(row)} fields; the header has {len(header)}")
         for h, v in zip(header, row):
-            if h == "event":
-                events.append(v)
+            if h in words:
+                words[h].append(v)
             else:
                 values[h].append(_number(v, path, n, h))
-    if not events:
-        events = [""] * len(next(iter(values.values()), []))
+    rows = len(next(iter(values.values()), []))
+    events = words.pop("event", None) or [""] * rows
     columns = {h: np.array(v, dtype=float) for h, v in values.items()}
-    return Table(path, columns, events, legacy=False)
+    return Table(path, columns, events, legacy=False, text=words)
 
 
 def _unit(column):
@@ -236,7 +242,183 @@ def save(fig, out):
 
 
 def plot(path, out, title=None):
-    save(sheet(read_table(path), title), out)
+    """The standard figures of a file, chosen by its columns: a Monte Carlo CSV
+    (`reentry montecarlo --out`) gets montecarlo_sheet, a trajectory CSV or LOAD.DAT sheet."""
+    table = read_table(path)
+    fig = montecarlo_sheet(table, title) if is_montecarlo(table) else sheet(table, title)
+    save(fig, out)
+
+
+# ---------------------------------------------------------------------------------------------
+# Monte Carlo: histograms of peak load and heat load, the landing footprint and its 3-sigma
+# ellipse (docs/python.md)
+
+# The columns that make a CSV a Monte Carlo's (docs/montecarlo.md, "The CSV").
+MONTECARLO_COLUMNS = ("sample", "outcome", "peak_load_g", "heat_load_j_m2", "end_latitude_deg",
+                      "end_longitude_deg")
+# Outcomes of samples that never flew (their results are 0) and of samples that landed.
+_NOT_FLOWN = ("no_entry", "invalid_input")
+_LANDED = ("stop_altitude", "ground")
+# The footprint's east/north are on a sphere of this radius: WGS-84's equatorial radius (NIMA
+# TR8350.2), which is also the thesis's 3443.9 nmi to 0.002 %. The engine's latitudes are
+# geocentric; a sphere's km differ from an ellipsoid's local radii of curvature by under 0.7 %
+# (the meridian's at the equator), which scales the ellipse's axes by as much and no more.
+FOOTPRINT_RADIUS_M = 6378137.0
+
+
+def is_montecarlo(table):
+    names = set(table.columns) | set(table.text)
+    return all(c in names for c in MONTECARLO_COLUMNS)
+
+
+def _montecarlo_columns(source):
+    """(numeric columns, outcomes, name) of a Monte Carlo CSV path, a Table, a reentry.MonteCarlo
+    or a mapping of columns (numpy arrays, "outcome" as str)."""
+    if isinstance(source, (str, os.PathLike)):
+        source = read_table(os.fspath(source))
+    if isinstance(source, Table):
+        if not is_montecarlo(source):
+            raise PlotError(f"{source.path}: not a Monte Carlo CSV (reentry montecarlo --out); "
+                            f"it needs the columns {', '.join(MONTECARLO_COLUMNS)}")
+        return source.columns, np.asarray(source.text["outcome"], dtype=str), \
+            os.path.basename(source.path)
+    if hasattr(source, "columns") and hasattr(source, "summary"):  # a reentry.MonteCarlo
+        columns = {c: source[c] for c in source.columns}
+        name = source.summary.get("scenario", "Monte Carlo")
+    else:
+        columns, name = dict(source), "Monte Carlo"
+    missing = [c for c in MONTECARLO_COLUMNS if c not in columns]
+    if missing:
+        raise PlotError(f"Monte Carlo columns missing: {', '.join(missing)}")
+    outcome = np.asarray(columns.pop("outcome"), dtype=str)
+    return {k: np.asarray(v, dtype=float) for k, v in columns.items()}, outcome, name
+
+
+def local_east_north_km(latitude_deg, longitude_deg, radius_m=FOOTPRINT_RADIUS_M):
+    """Points as east and north [km] about their mean on a sphere of radius_m (an equirectangular
+    projection at the mean latitude: its error grows as (distance / radius)^2, 1e-5 relative at
+    20 km, 0.5 % at 450 km, the Freeflyer footprint's semi-major axis). Longitudes are taken within 180 deg of the first, so a footprint across the
+    antimeridian stays in one piece. Returns (east, north, (mean latitude, mean longitude))."""
+    lat = np.radians(np.asarray(latitude_deg, dtype=float))
+    lon = np.radians(np.asarray(longitude_deg, dtype=float))
+    if lat.size == 0:
+        return np.array([]), np.array([]), (math.nan, math.nan)
+    lon = lon[0] + np.remainder(lon - lon[0] + math.pi, 2 * math.pi) - math.pi
+    lat0, lon0 = float(np.mean(lat)), float(np.mean(lon))
+    r_km = radius_m / 1000.0
+    east = r_km * math.cos(lat0) * (lon - lon0)
+    north = r_km * (lat - lat0)
+    lon0_deg = (math.degrees(lon0) + 180.0) % 360.0 - 180.0
+    return east, north, (math.degrees(lat0), lon0_deg)
+
+
+def covariance_ellipse(x, y, k=3.0):
+    """The k-sigma ellipse of points (x, y): centred on their mean, its semi-axes k sqrt(lambda)
+    for the eigenvalues lambda of the sample covariance (n - 1), the major axis at `angle_deg`
+    from +x towards +y. For a 2-D normal, k = 3 is the Mahalanobis distance 3, which holds
+    1 - exp(-k^2 / 2) = 98.9 % of the points (`coverage`; the 1-D "3 sigma" 99.73 % would need
+    k = 3.44). The 2x2 eigen-decomposition is in closed form (not numpy.linalg), so the tests
+    check it against numpy's."""
+    x, y = np.asarray(x, dtype=float), np.asarray(y, dtype=float)
+    n = x.size
+    if n < 3:
+        raise PlotError(f"a covariance ellipse needs at least 3 points, not {n}")
+    mx, my = float(np.mean(x)), float(np.mean(y))
+    dx, dy = x - mx, y - my
+    sxx = float(np.dot(dx, dx)) / (n - 1)
+    syy = float(np.dot(dy, dy)) / (n - 1)
+    sxy = float(np.dot(dx, dy)) / (n - 1)
+    half_trace = 0.5 * (sxx + syy)
+    radius = math.hypot(0.5 * (sxx - syy), sxy)
+    major, minor = half_trace + radius, max(half_trace - radius, 0.0)
+    return {
+        "centre": (mx, my),
+        "covariance": [[sxx, sxy], [sxy, syy]],
+        "semi_major": k * math.sqrt(major),
+        "semi_minor": k * math.sqrt(minor),
+        "angle_deg": math.degrees(0.5 * math.atan2(2.0 * sxy, sxx - syy)),
+        "k": k,
+        "coverage": 1.0 - math.exp(-0.5 * k * k),
+        "points": n,
+    }
+
+
+def footprint(source, k=3.0, radius_m=FOOTPRINT_RADIUS_M):
+    """The landing footprint of a Monte Carlo (CSV path, reentry.MonteCarlo or columns): the
+    samples that landed (outcome stop_altitude or ground) as east/north km about their mean, and
+    their k-sigma ellipse (covariance_ellipse, in km; "mean_latitude_deg", "mean_longitude_deg"
+    added). Returns (east, north, ellipse)."""
+    columns, outcome, _ = _montecarlo_columns(source)
+    return _footprint(columns, outcome, k, radius_m)
+
+
+def _footprint(columns, outcome, k, radius_m):
+    landed = np.isin(outcome, _LANDED)
+    east, north, (lat0, lon0) = local_east_north_km(columns["end_latitude_deg"][landed],
+                                                    columns["end_longitude_deg"][landed],
+                                                    radius_m)
+    ellipse = covariance_ellipse(east, north, k) if east.size >= 3 else None
+    if ellipse:
+        ellipse.update(mean_latitude_deg=lat0, mean_longitude_deg=lon0, radius_m=radius_m)
+    return east, north, ellipse
+
+
+def _histogram(ax, values, xlabel, title, color):
+    ax.hist(values, bins="auto" if values.size > 1 else 1, color=color, alpha=0.8,
+            edgecolor="white", linewidth=0.4)
+    if values.size:
+        mean, p99 = float(np.mean(values)), float(np.percentile(values, 99))
+        ax.axvline(mean, color="k", lw=1.2, label=f"mean {mean:.4g}")
+        ax.axvline(p99, color="C3", lw=1.2, ls="--", label=f"p99 {p99:.4g}")
+        ax.legend(fontsize=8)
+    ax.set_xlabel(xlabel)
+    ax.set_ylabel("samples")
+    ax.set_title(title, fontsize=11)
+    ax.grid(True, alpha=0.3)
+
+
+def montecarlo_sheet(source, title=None, k=3.0):
+    """One figure, three axes: histograms of the peak sensed load and the heat load of the flown
+    samples (the summary's statistics are over the same samples), and the landing footprint with
+    its k-sigma ellipse."""
+    from matplotlib.patches import Ellipse
+
+    columns, outcome, name = _montecarlo_columns(source)
+    flown = ~np.isin(outcome, _NOT_FLOWN)
+    fig, axes = plt.subplots(1, 3, figsize=(16, 4.8))
+    _histogram(axes[0], columns["peak_load_g"][flown], "peak sensed load [g]",
+               "Peak load", "C0")
+    _histogram(axes[1], columns["heat_load_j_m2"][flown] / 1e6, "heat load [MJ/m²]",
+               "Heat load", "C1")
+    east, north, ellipse = _footprint(columns, outcome, k, FOOTPRINT_RADIUS_M)
+    ax = axes[2]
+    ax.plot(east, north, ".", ms=3, color="C2", alpha=0.6, label=f"{east.size} landed")
+    if ellipse:
+        e = Ellipse(ellipse["centre"], 2 * ellipse["semi_major"], 2 * ellipse["semi_minor"],
+                    angle=ellipse["angle_deg"], fill=False, color="C3", lw=1.6,
+                    label=f"{k:g}-sigma ellipse ({100 * ellipse['coverage']:.1f} %): "
+                          f"{ellipse['semi_major']:.3g} x {ellipse['semi_minor']:.3g} km")
+        ax.add_patch(e)
+        ax.plot(*ellipse["centre"], "+", color="k", ms=10)
+        ax.set_title(f"Landing footprint about {ellipse['mean_latitude_deg']:.4f}°, "
+                     f"{ellipse['mean_longitude_deg']:.4f}°", fontsize=11)
+    else:
+        ax.set_title("Landing footprint (fewer than 3 landed)", fontsize=11)
+    ax.set_xlabel("east [km]")
+    ax.set_ylabel("north [km]")
+    ax.set_aspect("equal", adjustable="datalim")
+    ax.grid(True, alpha=0.3)
+    ax.legend(fontsize=8, loc="best")
+    fig.suptitle(title or f"{name}: {outcome.size} samples, {int(flown.sum())} flown",
+                 fontsize=13)
+    fig.tight_layout()
+    return fig
+
+
+def montecarlo_plot(source, out, title=None, k=3.0):
+    """montecarlo_sheet of a Monte Carlo CSV path, a reentry.MonteCarlo or columns, to out (.png
+    or .svg)."""
+    save(montecarlo_sheet(source, title, k), out)
 
 
 # ---------------------------------------------------------------------------------------------

@@ -10,7 +10,8 @@ from . import PlotError, compare, plot, report
 def main(argv=None):
     p = argparse.ArgumentParser(prog="python3 -m reentry_plot")
     sub = p.add_subparsers(dest="command", required=True)
-    a = sub.add_parser("plot", help="the standard figures of a trajectory CSV or LOAD.DAT")
+    a = sub.add_parser("plot", help="the standard figures of a trajectory CSV, a LOAD.DAT or a "
+                                    "Monte Carlo CSV")
     a.add_argument("table")
     a.add_argument("-o", "--out", required=True)
     a.add_argument("--title")

@@ -1,5 +1,6 @@
 // `reentry plot RESULT.csv -o FILE.png|svg`: the standard entry figures of a trajectory CSV on
-// one sheet, or the thesis's figures of a LOAD.DAT (drawn by reentry_plot with matplotlib).
+// one sheet, the thesis's figures of a LOAD.DAT, or a Monte Carlo CSV's histograms and landing
+// footprint (drawn by reentry_plot with matplotlib, which tells the files apart by their columns).
 #include "app/command_registry.hpp"
 #include "app/python_plotting.hpp"
 
@@ -18,9 +19,10 @@ void add_plot_command(CLI::App& app, context& ctx) {
   auto o = std::make_shared<plot_cli>();
   auto* cmd = app.add_subcommand(
       "plot",
-      "Draw the standard figures of a trajectory CSV (reentry run --out) or a LOAD.DAT on one "
-      "sheet");
-  cmd->add_option("RESULT", o->table, "a trajectory CSV, or a legacy LOAD.DAT")->required();
+      "Draw the standard figures of a trajectory CSV (reentry run --out), a LOAD.DAT or a Monte "
+      "Carlo CSV (reentry montecarlo --out) on one sheet");
+  cmd->add_option("RESULT", o->table, "a trajectory CSV, a legacy LOAD.DAT or a Monte Carlo CSV")
+      ->required();
   cmd->add_option("-o,--out", o->out, "the figure: FILE.png or FILE.svg")->required();
   cmd->add_option("--title", o->title, "the sheet's title (default: the file's name)");
   cmd->callback([o, &ctx] {
