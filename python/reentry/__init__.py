@@ -17,8 +17,10 @@ command line's message.
 
 import json as _json
 import math as _math
-
 import numbers as _numbers
+import os as _os
+
+import numpy as _np
 
 from ._reentry import InputError, RunOutput, Scenario
 from . import _reentry
@@ -293,8 +295,7 @@ class MonteCarlo(_Columns):
     @property
     def flown(self):
         """A boolean mask of the samples that flew (not no_entry or invalid_input)."""
-        import numpy as np
-        return ~np.isin(self._columns["outcome"], ["no_entry", "invalid_input"])
+        return ~_np.isin(self._columns["outcome"], ["no_entry", "invalid_input"])
 
     def __len__(self):
         return len(self._columns["sample"])
@@ -357,11 +358,10 @@ def montecarlo(scenario, samples, seed=1, threads=None, max_load=None, max_heat_
     for name, v in (("samples", samples), ("seed", seed)):
         if isinstance(v, bool) or not isinstance(v, _numbers.Integral) or v < 0:
             raise InputError(f"{name} = {v!r}: expected a whole number >= 0")
-    import os
     return MonteCarlo(_reentry.montecarlo(
         _scenario_arg(scenario), int(samples), int(seed), _threads(threads),
         _option_text(max_load, "max_load"), _option_text(max_heat_flux, "max_heat_flux"),
-        _option_text(max_heat_load, "max_heat_load"), set, "" if out is None else os.fspath(out)))
+        _option_text(max_heat_load, "max_heat_load"), set, "" if out is None else _os.fspath(out)))
 
 
 def montecarlo_replay(scenario, sample, seed=1, set=None):
