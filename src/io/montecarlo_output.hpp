@@ -5,14 +5,26 @@
 // every key) or text.
 #include <nlohmann/json.hpp>
 
+#include <array>
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include "core/analysis/dispersion.hpp"
 #include "core/analysis/montecarlo.hpp"
 #include "core/analysis/montecarlo_summary.hpp"
+#include "core/entry/trajectory.hpp"
 
 namespace reentry::io {
+
+// The columns of a row after `outcome`, in the CSV's order, and a sample's values of them (the
+// angles in degrees, computed once here so the CSV and the Python module hold the same doubles).
+inline constexpr std::array<const char*, 9> montecarlo_result_columns = {
+    "peak_load_g",         "peak_load_altitude_m", "peak_load_time_s",
+    "peak_heat_flux_w_m2", "heat_load_j_m2",       "end_velocity_m_s",
+    "end_latitude_deg",    "end_longitude_deg",    "downrange_m"};
+std::array<double, montecarlo_result_columns.size()> montecarlo_result_values(
+    const analysis::sample_result& r);
 
 // The header line (with its newline).
 std::string montecarlo_csv_header(const analysis::dispersion_plan& plan);
@@ -35,5 +47,11 @@ nlohmann::json montecarlo_summary_json(const analysis::summary_accumulator& summ
 std::string montecarlo_summary_text(const analysis::summary_accumulator& summary,
                                     const analysis::dispersion_plan& plan,
                                     const montecarlo_run_info& info);
+
+// `--replay i --json`: the run's summary (io::summary_json) with "sample", "seed" and "inputs"
+// (the drawn value of each dispersion by its CSV column, SI).
+nlohmann::json montecarlo_replay_json(const trajectory_result& r,
+                                      const analysis::dispersion_plan& plan, std::uint64_t seed,
+                                      std::uint64_t index, const std::vector<double>& inputs);
 
 }  // namespace reentry::io
