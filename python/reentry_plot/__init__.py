@@ -67,8 +67,8 @@ class Table:
             return False
 
 
-# Columns of words, not numbers: a trajectory's events, a Monte Carlo's or a sweep's outcome, a
-# sweep's message.
+# Columns of words, not numbers: a trajectory's events and altitude kind, a Monte Carlo's or a
+# sweep's outcome, a sweep's message.
 _TEXT_COLUMNS = ("event", "outcome", "message", "altitude_kind")
 
 

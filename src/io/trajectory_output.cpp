@@ -192,6 +192,9 @@ std::string summary_text(const trajectory_result& r, const scenario& s, bool eng
     return fmt::format("{:.0f} {}", no_negative_zero(std::round(m / u.length_factor)), lu);
   };
   const auto spd = [&](double v) { return fmt::format("{:.1f} {}", v / u.speed_factor, vu); };
+  const auto prs = [&](double p) {
+    return fmt::format("{:.4g} {}", p / u.pressure_factor, english ? "lbf/ft2" : "Pa");
+  };
   std::string out;
   out += fmt::format("{}\n", s.name.empty() ? s.source : s.name);
   out += fmt::format("  method {}, atmosphere {}, planet {} ({}, {}{}); altitudes {}\n", r.method,
@@ -234,12 +237,12 @@ std::string summary_text(const trajectory_result& r, const scenario& s, bool eng
                      len(r.final_state.downrange_m), len(r.final_state.crossrange_m));
   for (const parachute_event& p : r.parachutes) {
     out += fmt::format(
-        "  parachute {:<8} deployed t = {:.2f} s at {}, {}, Mach {}, q = {:.4g} Pa; opening load "
+        "  parachute {:<8} deployed t = {:.2f} s at {}, {}, Mach {}, q = {}; opening load "
         "{:.3f} g at t = {:.2f} s\n",
         p.name, p.deployed.time_s, len(p.deployed.altitude_m),
         spd(p.deployed.relative_velocity_m_s),
         p.deployed.mach ? fmt::format("{:.3f}", *p.deployed.mach) : std::string("-"),
-        p.deployed.dynamic_pressure_pa, p.peak_opening_load_g, p.peak_opening_load_time_s);
+        prs(p.deployed.dynamic_pressure_pa), p.peak_opening_load_g, p.peak_opening_load_time_s);
   }
   if (const auto& td = r.touchdown) {
     out += fmt::format(

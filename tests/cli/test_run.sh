@@ -9,7 +9,7 @@ trap 'rm -rf "$work"' EXIT
 py=/usr/bin/python3
 
 # Every example runs and ends with a named outcome.
-for example in sts4 freeflyer-3deg freeflyer-10deg ballistic-capsule skip-entry; do
+for example in sts4 freeflyer-3deg freeflyer-10deg ballistic-capsule skip-entry stardust; do
   "$reentry" run "$src/examples/$example.toml" --json > "$work/$example.json"
   "$py" - "$work/$example.json" <<'PY'
 import json, math, sys
@@ -18,8 +18,14 @@ j = json.load(open(sys.argv[1]))
 for key in ["delta_v_m_s", "entry_velocity_m_s", "max_load_g", "max_load_altitude_m",
             "max_load_time_s", "max_heat_flux_w_m2", "heat_load_j_m2", "outcome", "end_time_s",
             "end_altitude_m", "end_velocity_m_s", "end_flight_path_angle_deg", "downrange_m",
-            "crossrange_m", "steps", "function_evaluations", "events"]:
+            "crossrange_m", "steps", "function_evaluations", "events",
+            # and issue #8's
+            "touchdown_velocity_m_s", "touchdown_time_s", "touchdown_latitude_deg",
+            "touchdown_longitude_deg", "parachute_events", "altitude_kind"]:
     assert key in j, key
+assert j["altitude_kind"] in ("geodetic", "spherical"), j["altitude_kind"]
+# A touchdown exactly when the run reached the ground.
+assert (j["touchdown_velocity_m_s"] is not None) == (j["outcome"] == "ground"), j["outcome"]
 assert j["outcome"] in ("stop_altitude", "ground", "skip_out", "max_time"), j["outcome"]
 for e in j["events"]:
     assert set(["name", "time_s", "altitude_m", "velocity_m_s"]) <= set(e), e
@@ -41,6 +47,37 @@ done
 import json; j=json.load(open('$work/skip-entry.json')); names=[e['name'] for e in j['events']]
 assert 'skip_out' in names and 'coast_end' in names, names
 assert j['outcome'] == 'ground', j['outcome']"
+
+# The Freeflyer touches down under its main: a deployment per canopy with its conditions, the
+# touchdown at the main's terminal speed (docs/flown-entries.md: 5.1 m/s) and the 4 g verdicts.
+"$py" - "$work/freeflyer-3deg.json" <<'PY'
+import json, sys
+j = json.load(open(sys.argv[1]))
+assert j["outcome"] == "ground" and j["altitude_kind"] == "spherical", j["outcome"]
+chutes = j["parachute_events"]
+assert [c["name"] for c in chutes] == ["drogue", "main"], chutes
+for c in chutes:
+    assert set(["time_s", "altitude_m", "mach", "dynamic_pressure_pa", "peak_opening_load_g"]) <= set(c), c
+assert abs(chutes[0]["altitude_m"] - 3000) < 1e-3 and abs(chutes[1]["altitude_m"] - 1200) < 1e-3, chutes
+assert abs(j["touchdown_velocity_m_s"] - 5.1) < 0.05, j["touchdown_velocity_m_s"]
+assert abs(j["touchdown_velocity_m_s"] / j["touchdown_terminal_velocity_m_s"] - 1) < 0.005
+q = j["load_requirement"]
+assert q["limit_g"] == 4 and q["entry_ok"] and q["opening_ok"] and q["touchdown_ok"], q
+PY
+# Stardust: geodetic altitudes, the UTC of entry carried to the touchdown.
+"$py" - "$work/stardust.json" <<'PY'
+import json, sys
+j = json.load(open(sys.argv[1]))
+assert j["altitude_kind"] == "geodetic" and j["planet_shape"] == "ellipsoid", j["altitude_kind"]
+assert j["entry_time_utc"] == "2006-01-15T09:56:40.855Z", j["entry_time_utc"]
+assert j["touchdown_time_utc"].startswith("2006-01-15T10:"), j["touchdown_time_utc"]
+assert abs(j["entry_radius_m"] - 6503140.0) < 1e-3, j["entry_radius_m"]
+assert j["parachute_events"] == [] and j["load_requirement"] is None
+PY
+"$reentry" run "$src/examples/stardust.toml" --out "$work/stardust.csv" > "$work/stardust.txt"
+grep -q "altitudes geodetic" "$work/stardust.txt" || { echo "the summary does not say the altitude kind"; exit 1; }
+head -1 "$work/stardust.csv" | grep -q ",altitude_kind,event$" || { echo "no altitude_kind column"; exit 1; }
+sed -n 2p "$work/stardust.csv" | grep -q ",geodetic," || { echo "the rows do not say geodetic"; exit 1; }
 
 # --set overrides any key; the CSV names every column with its unit.
 "$reentry" run "$src/examples/freeflyer-3deg.toml" --set entry.flight_path_angle="-5 deg" \

@@ -464,6 +464,9 @@ void engine::deploy(std::size_t canopy, double t, const entry_state& y) {
                         .inflation_time_s = p.inflation_time_s,
                         .inflation_exponent = p.inflation_exponent});
   m_dyn.set_canopies(m_schedule);
+  // The load jumps here (a canopy cut away, or one opening at once): a peak bracket must not
+  // straddle the jump, so the window of step ends starts again.
+  m_window.count = 0;
   record("deploy_" + p.name, t, y);
   parachute_event ev{.name = p.name,
                      .deployed = m_res.events.back().state,
