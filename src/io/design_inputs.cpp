@@ -30,13 +30,17 @@ const std::vector<numeric_key>& key_table() {
       {"planet.j2", d::dimensionless},
       {"planet.rotation_rate", d::angular_rate},
       {"planet.standard_gravity", d::acceleration},
+      {"planet.flattening", d::dimensionless},
       {"orbit.apogee", d::length},
       {"orbit.perigee", d::length},
       {"entry.altitude", d::length},
+      {"entry.radius", d::length},
+      {"entry.geodetic_altitude", d::length},
       {"entry.flight_path_angle", d::angle},
       {"entry.velocity", d::velocity},
       {"entry.heading", d::angle},
       {"entry.latitude", d::angle},
+      {"entry.geodetic_latitude", d::angle},
       {"entry.longitude", d::angle},
       {"vehicle.mass", d::mass},
       {"vehicle.reference_area", d::area},
@@ -55,6 +59,8 @@ const std::vector<numeric_key>& key_table() {
       {"stop.time", d::time},
       {"events.interface_altitude", d::length},
       {"output.step", d::time},
+      {"landing.elevation", d::length},
+      {"landing.stopping_distance", d::length},
   };
   return keys;
 }

@@ -91,6 +91,7 @@ nlohmann::json montecarlo_summary_json(const analysis::summary_accumulator& summ
   j["threads"] = info.threads;
   j["processes"] = info.processes;
   j["percentile_definition"] = "linear interpolation, Hyndman-Fan type 7";
+  j["altitude_kind"] = to_string(plan.nominal.planet.altitude);
   nlohmann::json dispersed = nlohmann::json::array();
   for (const analysis::dispersion& d : plan.dispersions)
     dispersed.push_back(d.key);

@@ -35,6 +35,7 @@ constexpr csv_field k_fields[] = {
     {"end_longitude_deg", "end_longitude_deg"},
     {"downrange_m", "downrange_m"},
     {"crossrange_m", "crossrange_m"},
+    {"altitude_kind", "altitude_kind"},  // what the altitudes above are: geodetic or spherical
 };
 
 // RFC 4180: a field with a comma, quote or line break is quoted, quotes doubled.
