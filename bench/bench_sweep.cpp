@@ -19,7 +19,9 @@ using namespace reentry;
 void BM_FreeflyerSweep40(benchmark::State& state) {
   const io::scenario_source source(
       std::string(REENTRY_SOURCE_DIR) + "/examples/freeflyer-3deg.toml",
-      {{.key = "integrator.relative_tolerance", .value = "1e-9"}});
+      // To 10,000 ft, where the thesis stops (the example goes on under parachutes).
+      {{.key = "integrator.relative_tolerance", .value = "1e-9"},
+       {.key = "stop.altitude", .value = "10000 ft"}});
   const io::sweep_vary vary =
       io::parse_sweep_vary("entry.flight_path_angle=-1deg:-10.75deg:0.25deg");
   const std::vector<double> values = analysis::axis_values(vary.axis);
