@@ -30,6 +30,13 @@ class atmosphere_model {
   // either returns a finite sample or throws input_error (e.g. a table asked outside its rows
   // when it was built to refuse that).
   [[nodiscard]] virtual atmosphere_sample sample(double altitude_m) const = 0;
+  // sample(altitude_m).density_kg_m3 alone, the same number to the bit (the same operations), and
+  // the same input_error where sample() throws one. The equations of motion need only density
+  // unless the aerodynamics are keyed by Mach, and they evaluate it a thousand times a trajectory:
+  // a model overrides this to skip temperature, pressure and speed of sound.
+  [[nodiscard]] virtual double density(double altitude_m) const {
+    return sample(altitude_m).density_kg_m3;
+  }
   [[nodiscard]] virtual std::string name() const = 0;
   [[nodiscard]] virtual altitude_range valid_range() const = 0;
   // Altitudes where the model's derivatives jump (layer bases, table rows), ascending. An

@@ -89,6 +89,12 @@ atmosphere_sample scaled_atmosphere::sample(double altitude_m) const {
   return out;
 }
 
+double scaled_atmosphere::density(double altitude_m) const {
+  // The inner model first, as in sample(), so a NaN altitude gets the inner model's error.
+  const double inner = m_inner->density(altitude_m);
+  return inner * factor_of_valid_profile(m_profile, altitude_m);
+}
+
 std::string scaled_atmosphere::name() const {
   return m_inner->name() + " x density_factor";
 }

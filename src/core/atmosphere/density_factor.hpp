@@ -34,6 +34,7 @@ class scaled_atmosphere final : public atmosphere_model {
   scaled_atmosphere(atmosphere_ptr inner, density_factor_profile profile);
 
   [[nodiscard]] atmosphere_sample sample(double altitude_m) const override;
+  [[nodiscard]] double density(double altitude_m) const override;
   // "<inner name> x density_factor".
   [[nodiscard]] std::string name() const override;
   [[nodiscard]] altitude_range valid_range() const override { return m_inner->valid_range(); }

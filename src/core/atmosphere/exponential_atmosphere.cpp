@@ -21,12 +21,16 @@ exponential_atmosphere::exponential_atmosphere(double surface_density_kg_m3, dou
   }
 }
 
-atmosphere_sample exponential_atmosphere::sample(double altitude_m) const {
+double exponential_atmosphere::density(double altitude_m) const {
   // The exponent is capped so that an altitude thousands of km below the surface (which no
   // trajectory reaches: the ground ends it) still gives a finite number rather than infinity.
   const double exponent = std::min(-altitude_m / m_scale_height_m, 700.0);
+  return m_surface_density_kg_m3 * std::exp(exponent);
+}
+
+atmosphere_sample exponential_atmosphere::sample(double altitude_m) const {
   atmosphere_sample out;
-  out.density_kg_m3 = m_surface_density_kg_m3 * std::exp(exponent);
+  out.density_kg_m3 = density(altitude_m);
   return out;
 }
 

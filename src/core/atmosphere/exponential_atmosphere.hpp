@@ -17,6 +17,7 @@ class exponential_atmosphere final : public atmosphere_model {
                          double scale_height_m = regan_scale_height_m);
 
   [[nodiscard]] atmosphere_sample sample(double altitude_m) const override;
+  [[nodiscard]] double density(double altitude_m) const override;
   [[nodiscard]] std::string name() const override { return "exponential"; }
   // The formula has no range of its own; it is defined, and continues, at every altitude.
   [[nodiscard]] altitude_range valid_range() const override;

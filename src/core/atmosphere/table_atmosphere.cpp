@@ -77,10 +77,9 @@ table_atmosphere::table_atmosphere(std::vector<double> altitude_m,
   }
 }
 
-atmosphere_sample table_atmosphere::sample(double altitude_m) const {
+table_atmosphere::position table_atmosphere::locate(double altitude_m) const {
   if (std::isnan(altitude_m))
     throw input_error("table atmosphere: altitude is NaN");
-
   // The row at or below the altitude (row 0 when below the table, the last row when at or above
   // it). Each quantity is then continued from that row, so a row's own altitude returns the row's
   // values exactly.
@@ -89,26 +88,37 @@ atmosphere_sample table_atmosphere::sample(double altitude_m) const {
                               ? 0
                               : static_cast<std::size_t>(above - m_altitude_m.begin()) - 1;
   const std::size_t last_segment = m_log_density_slope_per_m.size() - 1;
-  const std::size_t segment = std::min(row, last_segment);
-  const double offset_m = altitude_m - m_altitude_m[row];
+  return {row, std::min(row, last_segment), altitude_m - m_altitude_m[row]};
+}
 
+double table_atmosphere::density_at(const position& at, double altitude_m) const {
   // Inside the rows: ln-linear interpolation. Outside: the end segment's exponential continued
   // (below the table offset_m < 0 with segment 0; above it offset_m >= 0 with the last segment).
-  atmosphere_sample out;
-  out.density_kg_m3 =
-      m_density_kg_m3[row] * std::exp(m_log_density_slope_per_m[segment] * offset_m);
-  if (!std::isfinite(out.density_kg_m3))
+  const double density =
+      m_density_kg_m3[at.row] * std::exp(m_log_density_slope_per_m[at.segment] * at.offset_m);
+  if (!std::isfinite(density))
     throw input_error("table atmosphere: altitude " + format_number(altitude_m) +
                       " m is so far outside the table (" + format_number(m_altitude_m.front()) +
                       " m to " + format_number(m_altitude_m.back()) +
                       " m) that the extrapolated density overflows");
+  return density;
+}
 
+double table_atmosphere::density(double altitude_m) const {
+  return density_at(locate(altitude_m), altitude_m);
+}
+
+atmosphere_sample table_atmosphere::sample(double altitude_m) const {
+  const position at = locate(altitude_m);
+  atmosphere_sample out;
+  out.density_kg_m3 = density_at(at, altitude_m);
   if (has_temperature()) {
     // Temperature is held at the end value outside the rows: only a segment that contains the
     // altitude contributes a slope.
-    const bool inside = altitude_m >= m_altitude_m.front() && row < m_altitude_m.size() - 1;
+    const bool inside = altitude_m >= m_altitude_m.front() && at.row < m_altitude_m.size() - 1;
     const double temperature_k =
-        m_temperature_k[row] + (inside ? m_temperature_slope_k_per_m[segment] * offset_m : 0.0);
+        m_temperature_k[at.row] +
+        (inside ? m_temperature_slope_k_per_m[at.segment] * at.offset_m : 0.0);
     out.temperature_k = temperature_k;
     out.pressure_pa = out.density_kg_m3 * gas_constant_j_kg_k * temperature_k;
     out.speed_of_sound_m_s = std::sqrt(heat_capacity_ratio * gas_constant_j_kg_k * temperature_k);

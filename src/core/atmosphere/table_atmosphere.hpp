@@ -44,6 +44,7 @@ class table_atmosphere final : public atmosphere_model {
   // O(log n): one binary search over the rows. Throws input_error for a NaN altitude, or when an
   // extrapolation far outside the rows leaves the range of double.
   [[nodiscard]] atmosphere_sample sample(double altitude_m) const override;
+  [[nodiscard]] double density(double altitude_m) const override;
   [[nodiscard]] std::string name() const override { return "table"; }
   [[nodiscard]] altitude_range valid_range() const override;
   [[nodiscard]] std::vector<double> breakpoints_m() const override { return m_altitude_m; }
@@ -64,6 +65,14 @@ class table_atmosphere final : public atmosphere_model {
   std::vector<double> m_log_density_slope_per_m;
   // dT/dh of segment i [K/m]; empty when the table has no temperature.
   std::vector<double> m_temperature_slope_k_per_m;
+
+  // The row at or below an altitude, its segment, and the offset from the row.
+  struct position {
+    std::size_t row, segment;
+    double offset_m;
+  };
+  [[nodiscard]] position locate(double altitude_m) const;
+  [[nodiscard]] double density_at(const position& at, double altitude_m) const;
 };
 
 }  // namespace reentry

@@ -43,6 +43,43 @@ double curve_fit_slug_ft3(double z_ft) {
   return 5.11482 * std::pow(10.0, 2.88e15 * std::pow(z_ft, -2.7) - 13.289);
 }
 
+// The row's constants of thesis_density_slug_ft3's equation, each written as that function writes
+// it, so the prepared equation below rounds exactly as DEN does.
+detail::thesis_prepared_layer prepare(const thesis_density_layer& layer) {
+  const double re = thesis_program::earth_radius_ft;
+  const double z1 = layer.base_altitude_ft;
+  const double p = layer.p_degR;
+  const double q = layer.q_degR_per_ft;
+  detail::thesis_prepared_layer out{};
+  out.base_altitude_ft = z1;
+  out.p_degR = p;
+  out.q_degR_per_ft = q;
+  out.base_density_slug_ft3 = layer.base_density_slug_ft3;
+  out.k = thesis_program::standard_gravity_ft_s2 /
+          (k_gas_constant_numerator * 2.0 / layer.molecular_weight);
+  out.a1 = 1.0 + z1 / re;
+  out.a3 = 1.0 / (q * q - 2.0 * q * p / re + (p / re) * (p / re));
+  out.t1 = p + q * z1;
+  out.gradient = q - 2.0 * p / re;
+  out.re_a1 = re * out.a1;  // re * a1 * a2 groups as (re * a1) * a2
+  out.gas_constant_si =
+      k_gas_constant_numerator / layer.molecular_weight * units::ft2 / units::rankine;
+  return out;
+}
+
+// thesis_density_slug_ft3's layer equation with the row's constants prepared: the same
+// operations on the same operands in the same order, so the same bits (tests/unit/
+// test_atmosphere_density.cpp compares the two on a grid), for a logarithm, an exponential and
+// five divisions a call instead of twelve.
+double prepared_density_slug_ft3(const detail::thesis_prepared_layer& l, double z2) {
+  const double a2 = 1.0 + z2 / thesis_program::earth_radius_ft;
+  const double t2 = l.p_degR + l.q_degR_per_ft * z2;
+  const double log_term =
+      l.q_degR_per_ft * std::log((l.a1 / a2) * (l.a1 / a2) * (t2 / l.t1) * (t2 / l.t1));
+  const double linear_term = (l.base_altitude_ft - z2) * l.gradient / (l.re_a1 * a2);
+  return l.base_density_slug_ft3 * (l.t1 / t2) * std::exp(-l.k * (log_term + linear_term) * l.a3);
+}
+
 }  // namespace
 
 std::span<const thesis_density_layer> builtin_den_dat() {
@@ -114,35 +151,53 @@ double thesis_temperature_degR(double z_ft, std::span<const thesis_density_layer
 thesis_atmosphere::thesis_atmosphere()
     : thesis_atmosphere(std::vector<thesis_density_layer>(k_den_dat.begin(), k_den_dat.end())) {}
 
-thesis_atmosphere::thesis_atmosphere(std::vector<thesis_density_layer> layers)
-    : m_layers(std::move(layers)) {
-  validate_den_table(m_layers);
+thesis_atmosphere::thesis_atmosphere(std::vector<thesis_density_layer> layers) {
+  validate_den_table(layers);
+  m_layers.reserve(layers.size());
+  for (const auto& layer : layers)
+    m_layers.push_back(prepare(layer));
   // The fit's logarithmic slope at the top: d ln(rho)/dz = ln(10) * 2.88e15 * (-2.7) z^-3.7.
   const double z = thesis_valid_top_ft;
   m_top_density_slug_ft3 = curve_fit_slug_ft3(z);
   m_top_scale_height_ft = 1.0 / (std::log(10.0) * 2.88e15 * 2.7 * std::pow(z, -3.7));
 }
 
+double thesis_atmosphere::density_slug_ft3(double z_ft,
+                                           const detail::thesis_prepared_layer*& layer) const {
+  layer = nullptr;
+  if (z_ft > thesis_valid_top_ft)
+    return m_top_density_slug_ft3 * std::exp(-(z_ft - thesis_valid_top_ft) / m_top_scale_height_ft);
+  if (z_ft > thesis_curve_fit_altitude_ft)
+    return curve_fit_slug_ft3(z_ft);
+  // DEN's search (layer_for): the first row, in file order, whose base is at or below z; else the
+  // last row, continued downward.
+  layer = &m_layers.back();
+  for (const auto& l : m_layers) {
+    if (l.base_altitude_ft <= z_ft) {
+      layer = &l;
+      break;
+    }
+  }
+  return prepared_density_slug_ft3(*layer, z_ft);
+}
+
+double thesis_atmosphere::density(double altitude_m) const {
+  const detail::thesis_prepared_layer* layer = nullptr;
+  return density_slug_ft3(altitude_m / units::ft, layer) * units::slug_per_ft3;
+}
+
 atmosphere_sample thesis_atmosphere::sample(double altitude_m) const {
   const double z_ft = altitude_m / units::ft;
+  const detail::thesis_prepared_layer* layer = nullptr;
   atmosphere_sample out;
-  double rho_slug_ft3;
-  if (z_ft > thesis_valid_top_ft) {
-    rho_slug_ft3 =
-        m_top_density_slug_ft3 * std::exp(-(z_ft - thesis_valid_top_ft) / m_top_scale_height_ft);
-  } else {
-    rho_slug_ft3 = thesis_density_slug_ft3(z_ft, m_layers);
-  }
-  out.density_kg_m3 = rho_slug_ft3 * units::slug_per_ft3;
-  if (z_ft <= thesis_curve_fit_altitude_ft) {
-    const auto& layer = layer_for(z_ft, m_layers);
-    const double t_degR = layer.p_degR + layer.q_degR_per_ft * z_ft;
-    const double gas_constant_si =
-        k_gas_constant_numerator / layer.molecular_weight * units::ft2 / units::rankine;
+  out.density_kg_m3 = density_slug_ft3(z_ft, layer) * units::slug_per_ft3;
+  // The temperature of the layer the density came from: defined up to 360,000 ft.
+  if (layer && z_ft <= thesis_curve_fit_altitude_ft) {
+    const double t_degR = layer->p_degR + layer->q_degR_per_ft * z_ft;
     const double t_k = t_degR * units::rankine;
     out.temperature_k = t_k;
-    out.pressure_pa = out.density_kg_m3 * gas_constant_si * t_k;
-    out.speed_of_sound_m_s = std::sqrt(k_ratio_of_specific_heats * gas_constant_si * t_k);
+    out.pressure_pa = out.density_kg_m3 * layer->gas_constant_si * t_k;
+    out.speed_of_sound_m_s = std::sqrt(k_ratio_of_specific_heats * layer->gas_constant_si * t_k);
   }
   return out;
 }

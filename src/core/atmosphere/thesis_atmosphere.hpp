@@ -42,6 +42,26 @@ double thesis_density_slug_ft3(double altitude_ft, std::span<const thesis_densit
 // The layer temperature p + q z [degR]; only defined at or below 360,000 ft.
 double thesis_temperature_degR(double altitude_ft, std::span<const thesis_density_layer> layers);
 
+namespace detail {
+
+// A DEN.DAT row with the parts of DEN's equation that depend on the row alone computed once, in
+// the same way DEN computes them per call, so a call pays only for the altitude-dependent parts
+// and gets the same bits.
+struct thesis_prepared_layer {
+  double base_altitude_ft;       // z1
+  double p_degR, q_degR_per_ft;  // T = p + q z
+  double base_density_slug_ft3;  // rho1
+  double k;                      // g0 / (2 R)
+  double a1;                     // 1 + z1 / RE
+  double a3;                     // 1 / (q^2 - 2 q p / RE + (p / RE)^2)
+  double t1;                     // p + q z1
+  double gradient;               // q - 2 p / RE
+  double re_a1;                  // RE a1
+  double gas_constant_si;        // R [J/(kg K)]
+};
+
+}  // namespace detail
+
 // The same as an atmosphere_model in SI. Temperature, pressure (rho R T) and speed of sound
 // (sqrt(1.4 R T)) up to 360,000 ft, where the layers define a temperature; density only above.
 // Above 500,000 ft, where the thesis's fit stops falling (it tends to a constant), the density is
@@ -52,12 +72,17 @@ class thesis_atmosphere final : public atmosphere_model {
   explicit thesis_atmosphere(std::vector<thesis_density_layer> layers);
 
   [[nodiscard]] atmosphere_sample sample(double altitude_m) const override;
+  [[nodiscard]] double density(double altitude_m) const override;
   [[nodiscard]] std::string name() const override { return "thesis"; }
   [[nodiscard]] altitude_range valid_range() const override;
   [[nodiscard]] std::vector<double> breakpoints_m() const override;
 
  private:
-  std::vector<thesis_density_layer> m_layers;
+  // The density [slug/ft3] at z_ft, and the layer it came from (null above 360,000 ft).
+  [[nodiscard]] double density_slug_ft3(double z_ft,
+                                        const detail::thesis_prepared_layer*& layer) const;
+
+  std::vector<detail::thesis_prepared_layer> m_layers;
   double m_top_density_slug_ft3;  // the fit at 500,000 ft
   double m_top_scale_height_ft;   // -rho / (drho/dz) of the fit at 500,000 ft
 };

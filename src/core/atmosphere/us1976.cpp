@@ -426,6 +426,12 @@ double hermite(double y0, double y1, double s0, double s1, double t) {
          (t3 - t2) * s1;
 }
 
+void reject_nan(double altitude_m) {
+  if (std::isnan(altitude_m)) {
+    throw input_error("us1976 atmosphere: altitude is NaN; expected a number of metres");
+  }
+}
+
 }  // namespace
 
 us1976_atmosphere::us1976_atmosphere() {
@@ -471,13 +477,29 @@ us1976_atmosphere::us1976_atmosphere() {
 }
 
 atmosphere_sample us1976_atmosphere::sample(double altitude_m) const {
-  if (std::isnan(altitude_m)) {
-    throw input_error("us1976 atmosphere: altitude is NaN; expected a number of metres");
-  }
+  reject_nan(altitude_m);
   return altitude_m <= z7_m ? sample_lower(altitude_m) : sample_upper(altitude_m);
 }
 
-atmosphere_sample us1976_atmosphere::sample_lower(double altitude_m) const {
+double us1976_atmosphere::density(double altitude_m) const {
+  reject_nan(altitude_m);
+  if (altitude_m <= z7_m)
+    return lower(altitude_m).density_kg_m3;
+  return altitude_m > z_top_m ? density_above_top(altitude_m) : upper_density(upper(altitude_m));
+}
+
+double us1976_atmosphere::density_above_top(double altitude_m) const {
+  return std::exp(m_upper.back().ln_density1 -
+                  (altitude_m - z_top_m) / m_top_density_scale_height_m);
+}
+
+double us1976_atmosphere::upper_density(const upper_position& at) {
+  const upper_interval& c = *at.interval;
+  return std::exp(
+      hermite(c.ln_density0, c.ln_density1, c.ln_density_slope0, c.ln_density_slope1, at.t));
+}
+
+us1976_atmosphere::lower_air us1976_atmosphere::lower(double altitude_m) const {
   const double z_m = std::max(altitude_m, z_floor_m);
   const double h_m = geopotential_m(z_m);
   std::size_t b = m_layers.size() - 1;
@@ -491,7 +513,14 @@ atmosphere_sample us1976_atmosphere::sample_lower(double altitude_m) const {
   const double p_pa =
       layer.lapse_k_per_m != 0.0
           ? layer.base_pressure_pa * std::pow(layer.base_temperature_k / tm_k, layer.exponent)
-          : layer.base_pressure_pa * std::exp(-layer.exponent * dh_m);  // eqs. 33a, 33b
+          : layer.base_pressure_pa * std::exp(-layer.exponent * dh_m);           // eqs. 33a, 33b
+  return {z_m, tm_k, p_pa, p_pa * m0_kg_kmol / (gas_constant_j_kmol_k * tm_k)};  // eq. 42
+}
+
+atmosphere_sample us1976_atmosphere::sample_lower(double altitude_m) const {
+  const lower_air air = lower(altitude_m);
+  const double z_m = air.altitude_m;
+  const double tm_k = air.molecular_temperature_k;
   double ratio = 1.0;
   if (z_m > m_ratio_start_m) {
     const double x = (z_m - m_ratio_start_m) / m_ratio_step_m;
@@ -499,25 +528,15 @@ atmosphere_sample us1976_atmosphere::sample_lower(double altitude_m) const {
     ratio = m_ratio[i] + (m_ratio[i + 1] - m_ratio[i]) * (x - static_cast<double>(i));
   }
   atmosphere_sample out;
-  out.density_kg_m3 = p_pa * m0_kg_kmol / (gas_constant_j_kmol_k * tm_k);  // eq. 42
-  out.pressure_pa = p_pa;
+  out.density_kg_m3 = air.density_kg_m3;
+  out.pressure_pa = air.pressure_pa;
   out.temperature_k = tm_k * ratio;  // kinetic T = T_M M / M0 (Table 8)
   out.speed_of_sound_m_s =
       std::sqrt(heat_capacity_ratio * gas_constant_j_kmol_k * tm_k / m0_kg_kmol);  // eq. 50
   return out;
 }
 
-atmosphere_sample us1976_atmosphere::sample_upper(double altitude_m) const {
-  atmosphere_sample out;
-  if (altitude_m > z_top_m) {
-    const double rise_m = altitude_m - z_top_m;
-    const upper_interval& top = m_upper.back();
-    const double number_m3 = std::exp(top.ln_number1 - rise_m / m_top_number_scale_height_m);
-    out.density_kg_m3 = std::exp(top.ln_density1 - rise_m / m_top_density_scale_height_m);
-    out.temperature_k = m_top_temperature_k;
-    out.pressure_pa = number_m3 * boltzmann_j_k * m_top_temperature_k;
-    return out;
-  }
+us1976_atmosphere::upper_position us1976_atmosphere::upper(double altitude_m) const {
   std::size_t r = grid_regions.size() - 1;
   while (r > 0 && altitude_m < grid_regions[r].start_m) {
     --r;
@@ -527,13 +546,26 @@ atmosphere_sample us1976_atmosphere::sample_upper(double altitude_m) const {
   const std::size_t last =
       (r + 1 < grid_regions.size() ? grid_regions[r + 1].first : grid_intervals) - 1;
   const std::size_t j = std::min(region.first + static_cast<std::size_t>(x), last);
-  const double t = x - static_cast<double>(j - region.first);
-  const upper_interval& c = m_upper[j];
+  return {&m_upper[j], x - static_cast<double>(j - region.first)};
+}
+
+atmosphere_sample us1976_atmosphere::sample_upper(double altitude_m) const {
+  atmosphere_sample out;
+  if (altitude_m > z_top_m) {
+    const double rise_m = altitude_m - z_top_m;
+    const upper_interval& top = m_upper.back();
+    const double number_m3 = std::exp(top.ln_number1 - rise_m / m_top_number_scale_height_m);
+    out.density_kg_m3 = density_above_top(altitude_m);
+    out.temperature_k = m_top_temperature_k;
+    out.pressure_pa = number_m3 * boltzmann_j_k * m_top_temperature_k;
+    return out;
+  }
+  const upper_position at = upper(altitude_m);
+  const upper_interval& c = *at.interval;
   const double temperature_k = upper_temperature(altitude_m, altitude_m).temperature_k;
   const double number_m3 =
-      std::exp(hermite(c.ln_number0, c.ln_number1, c.ln_number_slope0, c.ln_number_slope1, t));
-  out.density_kg_m3 =
-      std::exp(hermite(c.ln_density0, c.ln_density1, c.ln_density_slope0, c.ln_density_slope1, t));
+      std::exp(hermite(c.ln_number0, c.ln_number1, c.ln_number_slope0, c.ln_number_slope1, at.t));
+  out.density_kg_m3 = upper_density(at);
   out.temperature_k = temperature_k;
   out.pressure_pa = number_m3 * boltzmann_j_k * temperature_k;  // P = n k T
   return out;

@@ -31,6 +31,9 @@ class us1976_atmosphere final : public atmosphere_model {
   // Density, kinetic temperature, pressure at every altitude; speed of sound up to 86 km only
   // (the standard defines it no higher). Throws input_error for NaN.
   [[nodiscard]] atmosphere_sample sample(double altitude_m) const override;
+  // Without the Table 8 ratio, the speed of sound or, above 86 km, the temperature and the
+  // number density that sample() computes besides.
+  [[nodiscard]] double density(double altitude_m) const override;
   [[nodiscard]] std::string name() const override { return "us1976"; }
   // [-5 km, 1000 km], the standard's tables.
   [[nodiscard]] altitude_range valid_range() const override;
@@ -57,6 +60,23 @@ class us1976_atmosphere final : public atmosphere_model {
     double ln_number0, ln_number1, ln_number_slope0, ln_number_slope1;
   };
 
+  // Below 86 km: the layer equations at max(altitude, -100 km).
+  struct lower_air {
+    double altitude_m;               // after the -100 km floor
+    double molecular_temperature_k;  // T_M
+    double pressure_pa;
+    double density_kg_m3;
+  };
+  // The grid interval an altitude in (86 km, 1000 km] falls in, and where in it (0 to 1).
+  struct upper_position {
+    const upper_interval* interval;
+    double t;
+  };
+
+  [[nodiscard]] lower_air lower(double altitude_m) const;
+  [[nodiscard]] upper_position upper(double altitude_m) const;
+  [[nodiscard]] static double upper_density(const upper_position& at);
+  [[nodiscard]] double density_above_top(double altitude_m) const;  // above 1000 km
   [[nodiscard]] atmosphere_sample sample_lower(double altitude_m) const;
   [[nodiscard]] atmosphere_sample sample_upper(double altitude_m) const;
 

@@ -1,0 +1,120 @@
+// atmosphere_model::density, the density-only path the equations of motion use, against each
+// model's own sample() (the full computation, tested against the sources in the models' own tests):
+// the same number to the bit on a grid from -150 km to 1200 km and on both sides of every
+// breakpoint (layer bases, table rows, the ends of each model's pieces), and the same errors. For
+// the thesis model, also against thesis_density_slug_ft3, the direct transcription of DEN (Moss
+// 1991, Appendix C) that the model's precomputed layer constants must reproduce.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <memory>
+#include <vector>
+
+#include "core/atmosphere/density_factor.hpp"
+#include "core/atmosphere/exponential_atmosphere.hpp"
+#include "core/atmosphere/table_atmosphere.hpp"
+#include "core/atmosphere/thesis_atmosphere.hpp"
+#include "core/atmosphere/us1976.hpp"
+#include "core/error.hpp"
+#include "core/units.hpp"
+
+namespace reentry {
+namespace {
+
+constexpr double inf = std::numeric_limits<double>::infinity();
+constexpr double nan = std::numeric_limits<double>::quiet_NaN();
+
+// Every 997 m from -150 km to 1200 km (off any round-number node), and each breakpoint with the
+// doubles just below and above it, where a layer search can go either way.
+std::vector<double> altitudes(const atmosphere_model& model) {
+  std::vector<double> out;
+  for (double z = -150e3; z <= 1200e3; z += 997.0)
+    out.push_back(z);
+  std::vector<double> edges = model.breakpoints_m();
+  edges.insert(edges.end(), {0.0, model.valid_range().lower_m, model.valid_range().upper_m});
+  for (double b : edges) {
+    if (!std::isfinite(b))
+      continue;
+    out.insert(out.end(), {std::nextafter(b, -inf), b, std::nextafter(b, inf)});
+  }
+  return out;
+}
+
+void expect_density_is_samples(const atmosphere_model& model) {
+  for (double z : altitudes(model)) {
+    const double expected = model.sample(z).density_kg_m3;
+    EXPECT_EQ(model.density(z), expected) << model.name() << " at " << z << " m";
+  }
+}
+
+TEST(AtmosphereDensity, ThesisIsSampleAndDen) {
+  const thesis_atmosphere model;
+  expect_density_is_samples(model);
+  // Below 500,000 ft, where the model is DEN itself (above it continues the fit exponentially).
+  for (double z : altitudes(model)) {
+    if (z / units::ft > thesis_valid_top_ft)
+      continue;
+    const double den =
+        thesis_density_slug_ft3(z / units::ft, builtin_den_dat()) * units::slug_per_ft3;
+    EXPECT_EQ(model.density(z), den) << "at " << z << " m";
+  }
+  // At a layer base the equation reduces to the row's rho1 (Figure 15), within rounding.
+  const auto& base = builtin_den_dat()[3];  // 207,000 ft, 4.1810209e-7 slug/ft3
+  EXPECT_NEAR(model.density(base.base_altitude_ft * units::ft) / units::slug_per_ft3, 4.1810209e-7,
+              1e-21);
+}
+
+TEST(AtmosphereDensity, ThesisWithACustomTableIsSample) {
+  // Rows of a user's DEN table: the precomputed constants come from them, not the built-in copy.
+  std::vector<thesis_density_layer> rows(builtin_den_dat().begin(), builtin_den_dat().end());
+  rows[5].q_degR_per_ft = 1.0e-3;
+  rows[9].molecular_weight = 29.5;
+  const thesis_atmosphere model(rows);
+  expect_density_is_samples(model);
+  EXPECT_EQ(model.density(1000.0),
+            thesis_density_slug_ft3(1000.0 / units::ft, rows) * units::slug_per_ft3);
+}
+
+TEST(AtmosphereDensity, Us1976IsSample) {
+  const us1976_atmosphere model;
+  expect_density_is_samples(model);
+  // Sea level: 1.2250 kg/m3 (U.S. Standard Atmosphere 1976, Table I).
+  EXPECT_NEAR(model.density(0.0), 1.2250, 5e-5);
+  EXPECT_THROW((void)model.density(nan), input_error);
+}
+
+TEST(AtmosphereDensity, ExponentialIsSample) {
+  const exponential_atmosphere model;
+  expect_density_is_samples(model);
+  EXPECT_EQ(model.density(regan_scale_height_m),
+            regan_surface_density_kg_m3 * std::exp(-regan_scale_height_m / regan_scale_height_m));
+}
+
+TEST(AtmosphereDensity, TableIsSampleWithAndWithoutTemperature) {
+  const std::vector<double> z = {0.0, 10e3, 30e3, 60e3};
+  const std::vector<double> rho = {1.225, 0.41351, 0.018410, 3.0968e-4};  // US 1976, Table I
+  const table_atmosphere with_t(z, rho, {288.15, 223.252, 226.509, 247.021});
+  const table_atmosphere without_t(z, rho);
+  expect_density_is_samples(with_t);
+  expect_density_is_samples(without_t);
+  EXPECT_EQ(with_t.density(10e3), 0.41351);  // a row's own altitude gives the row
+  EXPECT_THROW((void)with_t.density(nan), input_error);
+  EXPECT_THROW((void)with_t.density(-1e9), input_error);  // the extrapolation overflows
+}
+
+TEST(AtmosphereDensity, ScaledIsSample) {
+  // The thesis's Figure 33 factor (Chapter 4): 1 below 230,000 ft, 3 above 250,000 ft.
+  const scaled_atmosphere model(
+      std::make_shared<thesis_atmosphere>(),
+      {.altitude_m = {230000.0 * units::ft, 250000.0 * units::ft}, .factor = {1.0, 3.0}});
+  expect_density_is_samples(model);
+  const thesis_atmosphere plain;
+  EXPECT_EQ(model.density(80e3), 3.0 * plain.density(80e3));
+  const scaled_atmosphere on_us1976(std::make_shared<us1976_atmosphere>(),
+                                    {.altitude_m = {0.0}, .factor = {2.0}});
+  EXPECT_THROW((void)on_us1976.density(nan), input_error);  // the inner model's error
+}
+
+}  // namespace
+}  // namespace reentry
