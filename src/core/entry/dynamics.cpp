@@ -34,13 +34,15 @@ vec3 entry_dynamics::aerodynamic_acceleration(const vec3& r, const vec3& v_rel, 
   // is used instead, so the lift stays defined (and continuous in all but that instant).
   const vec3 up = r * (1.0 / norm(r));
   vec3 reference = up - along * dot(up, along);
-  if (norm(reference) < 1e-9) {
+  double reference_norm = norm(reference);
+  if (reference_norm < 1e-9) {
     const vec3 pole{0.0, 0.0, 1.0};
     reference = pole - along * dot(pole, along);
     if (norm(reference) < 1e-9)
       reference = vec3{1.0, 0.0, 0.0} - along * along.x;
+    reference_norm = norm(reference);
   }
-  const vec3 lift_up = normalized(reference);
+  const vec3 lift_up = reference * (1.0 / reference_norm);  // normalized(), its norm at hand
   const vec3 right = cross(along, lift_up);
   return accel + (lift_up * cb + right * sb) * (qs_m * c.lift_coefficient);
 }
@@ -114,7 +116,11 @@ void entry_dynamics::operator()(double t, const entry_state& y, entry_state& dyd
   const vec3 r{y[0], y[1], y[2]};
   const vec3 v_rel = vec3{y[3], y[4], y[5]} - cross(omega(), r);
   const double altitude = norm(r) - m_radius;
-  const atmosphere_sample air = m_s->atmosphere.model->sample(altitude);
+  // Density alone (atmosphere_model::density) unless the aerodynamics are keyed by Mach.
+  const atmosphere_model& model = *m_s->atmosphere.model;
+  const atmosphere_sample air = !m_constant_aero && m_s->aero.needs_mach()
+                                    ? model.sample(altitude)
+                                    : atmosphere_sample{.density_kg_m3 = model.density(altitude)};
   const double v = norm(v_rel);
   vec3 a = gravity(r);
   double heat_flux = 0.0;
