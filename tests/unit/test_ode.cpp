@@ -495,21 +495,23 @@ TEST(OdeKepler, CountersAddUpToTheEvaluations) {
 }
 
 TEST(OdeKepler, OnRequestDenseOutputIsTheSameAsEveryStep) {
-  embedded_rk<4> every(rk_method::dop853, {.relative = 1e-9, .absolute = 1e-9});
-  embedded_rk<4> lazy(rk_method::dop853, {.relative = 1e-9, .absolute = 1e-9},
-                      dense_policy::on_request);
-  kepler f;
-  every.start(f, 0.0, kepler_exact(0.5, 0.0));
-  lazy.start(f, 0.0, kepler_exact(0.5, 0.0));
-  for (int i = 0; i < 20; ++i) {
-    ASSERT_EQ(every.step(f, 2.0 * pi), step_status::accepted);
-    ASSERT_EQ(lazy.step(f, 2.0 * pi), step_status::accepted);
-    ASSERT_EQ(lazy.t(), every.t());
-    const double t = 0.5 * (lazy.t_previous() + lazy.t());
-    EXPECT_THROW((void)lazy.dense(t), std::logic_error);
-    EXPECT_EQ(lazy.dense(lazy.t()), lazy.y());  // the ends need no dense stages
-    ASSERT_TRUE(lazy.prepare_dense(f));
-    EXPECT_EQ(lazy.dense(t), every.dense(t));
+  for (rk_method m : {rk_method::dopri5, rk_method::dop853}) {
+    embedded_rk<4> every(m, {.relative = 1e-9, .absolute = 1e-9});
+    embedded_rk<4> lazy(m, {.relative = 1e-9, .absolute = 1e-9}, dense_policy::on_request);
+    kepler f;
+    every.start(f, 0.0, kepler_exact(0.5, 0.0));
+    lazy.start(f, 0.0, kepler_exact(0.5, 0.0));
+    for (int i = 0; i < 20; ++i) {
+      ASSERT_EQ(every.step(f, 2.0 * pi), step_status::accepted);
+      ASSERT_EQ(lazy.step(f, 2.0 * pi), step_status::accepted);
+      ASSERT_EQ(lazy.t(), every.t());
+      const double t = 0.5 * (lazy.t_previous() + lazy.t());
+      EXPECT_THROW((void)lazy.dense(t), std::logic_error) << name(m);
+      EXPECT_EQ(lazy.dense(lazy.t()), lazy.y());  // the ends need no dense coefficients
+      ASSERT_TRUE(lazy.prepare_dense(f));
+      // The same stages and the same arithmetic, later: the same bits.
+      EXPECT_EQ(lazy.dense(t), every.dense(t)) << name(m);
+    }
   }
 }
 

@@ -50,7 +50,8 @@ enum class step_status {
 // DOP853's dense output needs 3 more evaluations per step [dop853.f]. every_step computes them
 // in each accepted step, so dense() is always valid; on_request leaves them to prepare_dense(),
 // to be called only for the steps where dense output is wanted (an event in the step): 12
-// instead of 15 evaluations per step. DOPRI5's dense output is free and always valid.
+// instead of 15 evaluations per step. DOPRI5's dense output costs no evaluation, only the
+// arithmetic of its coefficients, which on_request also leaves to prepare_dense().
 enum class dense_policy { every_step, on_request };
 
 // The smallest relative tolerances accepted. Below them a tighter tolerance only buys steps: the
@@ -352,9 +353,10 @@ inline std::array<double, N> evaluate_dense(const dense_coefficients<N>& r, doub
 void check_start_values(double t, const double* y, std::size_t n, double initial_step);
 void check_step_limit(double t_limit, double t);
 
-// x^p for x >= 0 through log2 and exp2, faster than std::pow; the controller needs a few digits.
-inline double power(double x, double p) noexcept {
-  return std::exp2(p * std::log2(x));
+// x^p for x >= 0 as exp2(p log2 x), faster than std::pow; the controller needs a few digits. The
+// controller takes two powers of the same error, so it passes log2 x once for both.
+inline double power_of_log2(double log2_x, double p) noexcept {
+  return std::exp2(p * log2_x);
 }
 
 template <std::size_t N>
@@ -444,7 +446,8 @@ class embedded_rk {
       if (!attempt(f, h, err))
         return step_status::non_finite;
       const auto& controller = constants();
-      const double fac11 = detail::power(err, controller.exponent);
+      const double log2_err = std::log2(err);
+      const double fac11 = detail::power_of_log2(log2_err, controller.exponent);
       if (err <= 1.0) {
         if (!finish_step(f, h))
           return step_status::non_finite;
@@ -461,7 +464,9 @@ class embedded_rk {
           // restart from a sliver.
           h_next = std::max(h_next, planned);
         }
-        m_err_old_beta = detail::power(std::max(err, detail::error_memory), controller.beta);
+        m_err_old_beta = detail::power_of_log2(
+            err >= detail::error_memory ? log2_err : std::log2(detail::error_memory),
+            controller.beta);
         commit(t_new, h, h_next);
         return step_status::accepted;
       }
@@ -471,9 +476,10 @@ class embedded_rk {
     }
   }
 
-  // Makes dense() valid on the last step under dense_policy::on_request (DOP853's 3 extra stages;
-  // nothing for DOPRI5 or when already done). False if a stage is not finite: the dense output
-  // is then not usable. Throws std::logic_error before start().
+  // Makes dense() valid on the last step under dense_policy::on_request (DOP853's 3 extra stages
+  // and the coefficients; DOPRI5's coefficients; nothing when already done). False if a stage is
+  // not finite, or a failed step() came after the last accepted one: the dense output is then not
+  // usable. Throws std::logic_error before start().
   template <class F>
   bool prepare_dense(F&& f) {
     if (!m_started)
@@ -481,7 +487,14 @@ class embedded_rk {
     if (m_dense_ready)
       return true;
     // A failed step() overwrote the stages of the last accepted step.
-    if (!m_stages_valid || !dense_stages(f, m_t_previous, m_y_previous, m_h_last))
+    if (!m_stages_valid)
+      return false;
+    if (m_method == rk_method::dopri5) {
+      detail::dopri5_dense(m_h_last, m_y_previous, m_y, m_k, m_dense);
+      m_dense_ready = true;
+      return true;
+    }
+    if (!dense_stages(f, m_t_previous, m_y_previous, m_h_last))
       return false;
     detail::dop853_dense(m_h_last, m_y_previous, m_y, m_k, m_dense);
     m_dense_ready = true;
@@ -490,8 +503,8 @@ class embedded_rk {
 
   // The continuous extension on [t_previous(), t()]: order 4 for DOPRI5 (CONTD5 of [dopri5.f]),
   // order 7 for DOP853 (CONTD8 of [dop853.f]). Exact y() and y_previous() at the ends. Throws
-  // std::out_of_range outside the step (beyond a rounding margin) and std::logic_error for
-  // DOP853 under dense_policy::on_request without prepare_dense().
+  // std::out_of_range outside the step (beyond a rounding margin) and std::logic_error under
+  // dense_policy::on_request without prepare_dense().
   [[nodiscard]] state dense(double t) const {
     if (t == m_t)
       return m_y;
@@ -662,12 +675,16 @@ class embedded_rk {
   }
 
   // After an accepted attempt: DOP853's derivative at y_new (stage 13) and, if wanted, its dense
-  // stages; the dense coefficients. False when one of those stages is not finite.
+  // stages; the dense coefficients if wanted. False when one of those stages is not finite.
   template <class F>
   bool finish_step(F& f, double h) {
     if (m_method == rk_method::dopri5) {
       if (!detail::all_finite(m_k[6]))
         return false;
+      if (m_policy == dense_policy::on_request) {
+        m_dense_ready = false;  // until prepare_dense(), from the same stages
+        return true;
+      }
       detail::dopri5_dense(h, m_y, m_y_new, m_k, m_dense);
       m_dense_ready = true;
       return true;
