@@ -4,3 +4,7 @@ add_library(reentry_core STATIC ${reentry_core_sources})
 target_include_directories(reentry_core PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(reentry_core PRIVATE reentry_build_flags)
 set_target_properties(reentry_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
+# The core never reads errno, so the math functions need not set it: the compiler may then treat
+# sqrt, exp and log as pure (one square root for repeated norms, no library call for sqrt). The
+# results are the same numbers.
+target_compile_options(reentry_core PRIVATE -fno-math-errno)

@@ -21,9 +21,12 @@ entry_dynamics::entry_dynamics(const scenario& s)
   m_constant_cos_bank = std::cos(s.aero.constant_coefficients().bank_rad);
 }
 
-vec3 entry_dynamics::aerodynamic_acceleration(const vec3& r, const vec3& v_rel, double v,
-                                              double qs_m, const aero_coefficients& c, double sb,
-                                              double cb) const {
+// This and gravity() are inlined into the right-hand side and evaluate(), so that |r|, which the
+// altitude, gravity and the lift direction all take, is computed once there (sqrt is a pure
+// function for the compiler: -fno-math-errno, src/core/CMakeLists.txt).
+[[gnu::always_inline]] inline vec3 entry_dynamics::aerodynamic_acceleration(
+    const vec3& r, const vec3& v_rel, double v, double qs_m, const aero_coefficients& c, double sb,
+    double cb) const {
   const vec3 along = v_rel * (1.0 / v);
   vec3 accel = along * (-qs_m * c.drag_coefficient);
   if (c.lift_coefficient == 0.0)
@@ -47,7 +50,7 @@ vec3 entry_dynamics::aerodynamic_acceleration(const vec3& r, const vec3& v_rel, 
   return accel + (lift_up * cb + right * sb) * (qs_m * c.lift_coefficient);
 }
 
-vec3 entry_dynamics::gravity(const vec3& r) const {
+[[gnu::always_inline]] inline vec3 entry_dynamics::gravity(const vec3& r) const {
   const double r2 = dot(r, r);
   const double rn = std::sqrt(r2);
   const double factor = -m_mu / (r2 * rn);
