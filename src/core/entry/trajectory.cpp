@@ -107,6 +107,11 @@ class engine {
     double load[3] = {0, 0, 0};
     double heat[3] = {0, 0, 0};
     int count = 0;
+    // Whether the last two step ends rise in load or heat flux: only then can the next step end
+    // close a bracket, and only then does track_peaks need the step before the next one.
+    [[nodiscard]] bool rising() const {
+      return count >= 2 && (load[count - 1] > load[count - 2] || heat[count - 1] > heat[count - 2]);
+    }
   } m_window;
 };
 
@@ -441,8 +446,8 @@ trajectory_result engine::run() {
              stepper.t(), stepper.y());
       break;
     }
-    if (stepper.t() > stepper.t_previous())
-      previous = stepper;  // keep the last real step
+    if (stepper.t() > stepper.t_previous() && m_window.rising())
+      previous = stepper;  // keep the last real step, when a peak search may need it
     const ode::step_status status = stepper.step(m_dyn, step_limit(stepper, t_max));
     if (status != ode::step_status::accepted) {
       const std::string why = status == ode::step_status::non_finite
