@@ -48,12 +48,16 @@ void right_hand_side(benchmark::State& state, const std::string& model) {
   }
 }
 
-void sample_us1976_and_thesis(benchmark::State& state, const std::string& model) {
-  const auto atmosphere = reentry::io::make_atmosphere({.model = model});
+// One atmosphere call: the full sample() or the density() the right-hand side uses.
+void atmosphere(benchmark::State& state, const std::string& model, bool density_only) {
+  const auto air = reentry::io::make_atmosphere({.model = model});
   double z = 0;
   for (auto _ : state) {
     z = z > 120e3 ? 0.0 : z + 37.0;
-    benchmark::DoNotOptimize(atmosphere->sample(z));
+    if (density_only)
+      benchmark::DoNotOptimize(air->density(z));
+    else
+      benchmark::DoNotOptimize(air->sample(z));
   }
 }
 
@@ -65,9 +69,14 @@ BENCHMARK_CAPTURE(trajectory, dopri5_us1976, "dopri5", "us1976")->Unit(benchmark
 BENCHMARK_CAPTURE(trajectory, dop853_us1976, "dop853", "us1976")->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(trajectory, dopri5_exponential, "dopri5", "exponential")
     ->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(trajectory, dop853_exponential, "dop853", "exponential")
+    ->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(right_hand_side, thesis, "thesis");
 BENCHMARK_CAPTURE(right_hand_side, us1976, "us1976");
 BENCHMARK_CAPTURE(right_hand_side, exponential, "exponential");
-BENCHMARK_CAPTURE(sample_us1976_and_thesis, thesis, "thesis");
-BENCHMARK_CAPTURE(sample_us1976_and_thesis, us1976, "us1976");
-BENCHMARK_CAPTURE(sample_us1976_and_thesis, exponential, "exponential");
+BENCHMARK_CAPTURE(atmosphere, sample_thesis, "thesis", false);
+BENCHMARK_CAPTURE(atmosphere, sample_us1976, "us1976", false);
+BENCHMARK_CAPTURE(atmosphere, sample_exponential, "exponential", false);
+BENCHMARK_CAPTURE(atmosphere, density_thesis, "thesis", true);
+BENCHMARK_CAPTURE(atmosphere, density_us1976, "us1976", true);
+BENCHMARK_CAPTURE(atmosphere, density_exponential, "exponential", true);
