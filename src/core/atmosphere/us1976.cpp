@@ -476,6 +476,38 @@ us1976_atmosphere::us1976_atmosphere() {
   m_top_number_scale_height_m = -top_step_m / top.ln_number_slope1;
 }
 
+// lower() and upper() are inline so that density(), called by the right-hand side, pays no call.
+inline us1976_atmosphere::lower_air us1976_atmosphere::lower(double altitude_m) const {
+  const double z_m = std::max(altitude_m, z_floor_m);
+  const double h_m = geopotential_m(z_m);
+  std::size_t b = m_layers.size() - 1;
+  while (b > 0 && h_m < m_layers[b].base_geopotential_m) {
+    --b;
+  }
+  const lower_layer& layer = m_layers[b];
+  const double dh_m = h_m - layer.base_geopotential_m;
+  const double tm_k =
+      layer.base_temperature_k + layer.lapse_k_per_m * dh_m;  // linear in H within a layer
+  const double p_pa =
+      layer.lapse_k_per_m != 0.0
+          ? layer.base_pressure_pa * std::pow(layer.base_temperature_k / tm_k, layer.exponent)
+          : layer.base_pressure_pa * std::exp(-layer.exponent * dh_m);           // eqs. 33a, 33b
+  return {z_m, tm_k, p_pa, p_pa * m0_kg_kmol / (gas_constant_j_kmol_k * tm_k)};  // eq. 42
+}
+
+inline us1976_atmosphere::upper_position us1976_atmosphere::upper(double altitude_m) const {
+  std::size_t r = grid_regions.size() - 1;
+  while (r > 0 && altitude_m < grid_regions[r].start_m) {
+    --r;
+  }
+  const grid_region& region = grid_regions[r];
+  const double x = (altitude_m - region.start_m) / region.step_m;
+  const std::size_t last =
+      (r + 1 < grid_regions.size() ? grid_regions[r + 1].first : grid_intervals) - 1;
+  const std::size_t j = std::min(region.first + static_cast<std::size_t>(x), last);
+  return {&m_upper[j], x - static_cast<double>(j - region.first)};
+}
+
 atmosphere_sample us1976_atmosphere::sample(double altitude_m) const {
   reject_nan(altitude_m);
   return altitude_m <= z7_m ? sample_lower(altitude_m) : sample_upper(altitude_m);
@@ -499,24 +531,6 @@ double us1976_atmosphere::upper_density(const upper_position& at) {
       hermite(c.ln_density0, c.ln_density1, c.ln_density_slope0, c.ln_density_slope1, at.t));
 }
 
-us1976_atmosphere::lower_air us1976_atmosphere::lower(double altitude_m) const {
-  const double z_m = std::max(altitude_m, z_floor_m);
-  const double h_m = geopotential_m(z_m);
-  std::size_t b = m_layers.size() - 1;
-  while (b > 0 && h_m < m_layers[b].base_geopotential_m) {
-    --b;
-  }
-  const lower_layer& layer = m_layers[b];
-  const double dh_m = h_m - layer.base_geopotential_m;
-  const double tm_k =
-      layer.base_temperature_k + layer.lapse_k_per_m * dh_m;  // linear in H within a layer
-  const double p_pa =
-      layer.lapse_k_per_m != 0.0
-          ? layer.base_pressure_pa * std::pow(layer.base_temperature_k / tm_k, layer.exponent)
-          : layer.base_pressure_pa * std::exp(-layer.exponent * dh_m);           // eqs. 33a, 33b
-  return {z_m, tm_k, p_pa, p_pa * m0_kg_kmol / (gas_constant_j_kmol_k * tm_k)};  // eq. 42
-}
-
 atmosphere_sample us1976_atmosphere::sample_lower(double altitude_m) const {
   const lower_air air = lower(altitude_m);
   const double z_m = air.altitude_m;
@@ -534,19 +548,6 @@ atmosphere_sample us1976_atmosphere::sample_lower(double altitude_m) const {
   out.speed_of_sound_m_s =
       std::sqrt(heat_capacity_ratio * gas_constant_j_kmol_k * tm_k / m0_kg_kmol);  // eq. 50
   return out;
-}
-
-us1976_atmosphere::upper_position us1976_atmosphere::upper(double altitude_m) const {
-  std::size_t r = grid_regions.size() - 1;
-  while (r > 0 && altitude_m < grid_regions[r].start_m) {
-    --r;
-  }
-  const grid_region& region = grid_regions[r];
-  const double x = (altitude_m - region.start_m) / region.step_m;
-  const std::size_t last =
-      (r + 1 < grid_regions.size() ? grid_regions[r + 1].first : grid_intervals) - 1;
-  const std::size_t j = std::min(region.first + static_cast<std::size_t>(x), last);
-  return {&m_upper[j], x - static_cast<double>(j - region.first)};
 }
 
 atmosphere_sample us1976_atmosphere::sample_upper(double altitude_m) const {
