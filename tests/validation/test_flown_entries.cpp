@@ -178,6 +178,27 @@ TEST(Parachutes, FreeflyerMeetsItsFourGRequirementThroughTouchdown) {
   EXPECT_NEAR(v / r.touchdown->terminal_velocity_m_s, 1.0, 0.005);
 }
 
+TEST(Parachutes, OpeningLoadsAreTheSameWithoutWrittenRows) {
+  // Sweeps and Monte Carlo run without rows, where the integrators form their dense output only
+  // on request: the openings must come out the same as in a written run (an independent path
+  // through the same steps), for both methods.
+  for (const char* method : {"dopri5", "dop853"}) {
+    SCOPED_TRACE(method);
+    const scenario s = example("freeflyer-3deg", {{"integrator.method", method}});
+    const auto written = run_trajectory(s);
+    const auto summary = run_trajectory(s, {.record_samples = false});
+    ASSERT_EQ(written.parachutes.size(), 2u);
+    ASSERT_EQ(summary.parachutes.size(), 2u);
+    for (std::size_t k = 0; k < 2; ++k) {
+      EXPECT_NEAR(summary.parachutes[k].peak_opening_load_g,
+                  written.parachutes[k].peak_opening_load_g, 1e-9);
+      EXPECT_NEAR(summary.parachutes[k].deployed.time_s, written.parachutes[k].deployed.time_s,
+                  1e-9);
+    }
+    EXPECT_NEAR(summary.max_load.load_g, written.max_load.load_g, 1e-9);
+  }
+}
+
 TEST(Parachutes, AMainWaitsForItsDrogue) {
   // The main's altitude comes first, but it opens only after the drogue (at Mach 0.3 on the way
   // down): at the drogue's deployment its condition has already held, so it opens right then.

@@ -23,9 +23,12 @@ entry_dynamics::entry_dynamics(const scenario& s)
   m_constant_cos_bank = std::cos(s.aero.constant_coefficients().bank_rad);
 }
 
-vec3 entry_dynamics::aerodynamic_acceleration(const vec3& r, const vec3& v_rel, double v,
-                                              double qs_m, const aero_coefficients& c, double sb,
-                                              double cb) const {
+// This and gravity() are inlined into the right-hand side and evaluate(), so that |r|, which the
+// altitude, gravity and the lift direction all take, is computed once there (sqrt is a pure
+// function for the compiler: -fno-math-errno, src/core/CMakeLists.txt).
+[[gnu::always_inline]] inline vec3 entry_dynamics::aerodynamic_acceleration(
+    const vec3& r, const vec3& v_rel, double v, double qs_m, const aero_coefficients& c, double sb,
+    double cb) const {
   const vec3 along = v_rel * (1.0 / v);
   vec3 accel = along * (-qs_m * c.drag_coefficient);
   if (c.lift_coefficient == 0.0)
@@ -36,18 +39,20 @@ vec3 entry_dynamics::aerodynamic_acceleration(const vec3& r, const vec3& v_rel, 
   // is used instead, so the lift stays defined (and continuous in all but that instant).
   const vec3 up = r * (1.0 / norm(r));
   vec3 reference = up - along * dot(up, along);
-  if (norm(reference) < 1e-9) {
+  double reference_norm = norm(reference);
+  if (reference_norm < 1e-9) {
     const vec3 pole{0.0, 0.0, 1.0};
     reference = pole - along * dot(pole, along);
     if (norm(reference) < 1e-9)
       reference = vec3{1.0, 0.0, 0.0} - along * along.x;
+    reference_norm = norm(reference);
   }
-  const vec3 lift_up = normalized(reference);
+  const vec3 lift_up = reference * (1.0 / reference_norm);  // normalized(), its norm at hand
   const vec3 right = cross(along, lift_up);
   return accel + (lift_up * cb + right * sb) * (qs_m * c.lift_coefficient);
 }
 
-vec3 entry_dynamics::gravity(const vec3& r) const {
+[[gnu::always_inline]] inline vec3 entry_dynamics::gravity(const vec3& r) const {
   const double r2 = dot(r, r);
   const double rn = std::sqrt(r2);
   const double factor = -m_mu / (r2 * rn);
@@ -84,8 +89,8 @@ double entry_dynamics::parachute_drag_area(double t) const {
   return area;
 }
 
-double entry_dynamics::vehicle_drag_area(double t, const entry_state& y) const {
-  return evaluate(t, y).aero.drag_coefficient * m_s->vehicle.reference_area_m2;
+double entry_dynamics::gravity_magnitude(const vec3& r) const {
+  return norm(gravity(r));
 }
 
 // Mach from the model's speed of sound; where US 1976 stops defining one (above 86 km) but keeps
@@ -146,7 +151,11 @@ void entry_dynamics::operator()(double t, const entry_state& y, entry_state& dyd
   const vec3 r{y[0], y[1], y[2]};
   const vec3 v_rel = vec3{y[3], y[4], y[5]} - cross(omega(), r);
   const double altitude = m_geodetic ? geodetic_altitude(r, m_ellipsoid) : norm(r) - m_radius;
-  const atmosphere_sample air = m_s->atmosphere.model->sample(altitude);
+  // Density alone (atmosphere_model::density) unless the aerodynamics are keyed by Mach.
+  const atmosphere_model& model = *m_s->atmosphere.model;
+  const atmosphere_sample air = !m_constant_aero && m_s->aero.needs_mach()
+                                    ? model.sample(altitude)
+                                    : atmosphere_sample{.density_kg_m3 = model.density(altitude)};
   const double v = norm(v_rel);
   vec3 a = gravity(r);
   double heat_flux = 0.0;

@@ -73,9 +73,7 @@ class entry_dynamics {
   [[nodiscard]] bool geodetic() const { return m_geodetic; }
   [[nodiscard]] const ellipsoid& shape() const { return m_ellipsoid; }
   // |gravity| at a position (for terminal speeds).
-  [[nodiscard]] double gravity_magnitude(const vec3& r) const { return norm(gravity(r)); }
-  // The vehicle's own drag area CD S at a state (without parachutes).
-  [[nodiscard]] double vehicle_drag_area(double t, const entry_state& y) const;
+  [[nodiscard]] double gravity_magnitude(const vec3& r) const;
 
   // The canopies deployed so far (the engine adds them as they deploy). Not thread-safe: each
   // run owns its dynamics.

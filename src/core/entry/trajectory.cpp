@@ -96,7 +96,7 @@ class engine {
   double step_limit(const rk& stepper, double t_max) const;
   bool deploy_due(const event_spec& e) const;
   void deploy(std::size_t canopy, double t, const entry_state& y);
-  void track_opening_loads(double t_from, double t_to, const rk& stepper);
+  void track_opening_loads(double t_from, double t_to, rk& stepper);
   void finish_touchdown_and_requirements();
 
   const scenario& m_s;
@@ -115,6 +115,11 @@ class engine {
     double load[3] = {0, 0, 0};
     double heat[3] = {0, 0, 0};
     int count = 0;
+    // Whether the last two step ends rise in load or heat flux: only then can the next step end
+    // close a bracket, and only then does track_peaks need the step before the next one.
+    [[nodiscard]] bool rising() const {
+      return count >= 2 && (load[count - 1] > load[count - 2] || heat[count - 1] > heat[count - 2]);
+    }
   } m_window;
   // Deployed canopies (index into the scenario's parachutes, parallel to m_res.parachutes).
   std::vector<std::size_t> m_deployed;
@@ -499,12 +504,12 @@ void engine::deploy(std::size_t canopy, double t, const entry_state& y) {
 
 // The opening load: the largest sensed load while a canopy inflates, by sampling the step's dense
 // output over the inflation and refining the best sample by golden-section search.
-void engine::track_opening_loads(double t_from, double t_to, const rk& stepper) {
+void engine::track_opening_loads(double t_from, double t_to, rk& stepper) {
   for (std::size_t k = 0; k < m_schedule.size(); ++k) {
     const canopy_schedule& c = m_schedule[k];
     const double lo = std::max(t_from, c.deploy_time_s);
     const double hi = std::min(t_to, c.deploy_time_s + c.inflation_time_s);
-    if (!(hi > lo))
+    if (!(hi > lo) || !stepper.prepare_dense(m_dyn))
       continue;
     const auto load = [&](double t) { return m_dyn.evaluate(t, stepper.dense(t)).load_g; };
     constexpr int n = 8;
@@ -615,8 +620,8 @@ trajectory_result engine::run() {
              stepper.t(), stepper.y());
       break;
     }
-    if (stepper.t() > stepper.t_previous())
-      previous = stepper;  // keep the last real step
+    if (stepper.t() > stepper.t_previous() && m_window.rising())
+      previous = stepper;  // keep the last real step, when a peak search may need it
     const ode::step_status status = stepper.step(m_dyn, step_limit(stepper, t_max));
     if (status != ode::step_status::accepted) {
       const std::string why = status == ode::step_status::non_finite
