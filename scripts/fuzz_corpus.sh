@@ -10,8 +10,8 @@ for t in quantity scenario orbt_dat ltd_dat den_dat atmosphere_csv aero_csv over
   mkdir -p "$out/$t"
 done
 n=0
-seed() {  # seed TARGET NAME: stdin becomes one seed file
-  cat >"$out/$1/$2"
+seed() {  # seed TARGET NAME TEXT: one seed file (printf is a builtin: no process per seed)
+  printf '%s' "$3" >"$out/$1/$2"
 }
 # Scenarios: every example; their quoted values become unit-string seeds and their keys become
 # --set seeds.
@@ -19,24 +19,26 @@ for f in examples/*.toml; do
   b=$(basename "$f" .toml)
   cp "$f" "$out/scenario/$b.toml"
   section=""
+  # Bash's own regular expressions and printf, not a sed or cat per line: every fuzz.smoke test
+  # writes the corpus, and on a loaded machine a process per line took half a minute.
   while IFS= read -r line; do
-    case "$line" in
-      \[*\]*) section=$(sed -E 's/^\[([^]]*)\].*/\1/' <<<"$line") ;;
-      *=*)
-        key=$(sed -E 's/^[[:space:]]*([^=[:space:]]+)[[:space:]]*=.*/\1/' <<<"$line")
-        value=$(sed -E 's/^[^=]*=[[:space:]]*//; s/[[:space:]]+#.*$//' <<<"$line")
-        [[ "$key" == \#* ]] && continue
-        n=$((n + 1))
-        if [[ "$value" == \"*\" ]]; then
-          printf '%s' "${value:1:${#value}-2}" | seed quantity "q$n"
-        fi
-        if [ -n "$section" ]; then
-          printf '%s.%s=%s' "$section" "$key" "$value" | seed override "o$n"
-        else
-          printf '%s=%s' "$key" "$value" | seed override "o$n"
-        fi
-        ;;
-    esac
+    if [[ "$line" =~ ^\[([^]]*)\] ]]; then
+      section=${BASH_REMATCH[1]}
+    elif [[ "$line" =~ ^[[:space:]]*([^=[:space:]]+)[[:space:]]*=[[:space:]]*(.*)$ ]]; then
+      key=${BASH_REMATCH[1]}
+      value=${BASH_REMATCH[2]}
+      [[ "$value" =~ ^(.*[^[:space:]])[[:space:]]+#.*$ ]] && value=${BASH_REMATCH[1]}
+      [[ "$key" == \#* ]] && continue
+      n=$((n + 1))
+      if [[ "$value" == \"*\" ]]; then
+        seed quantity "q$n" "${value:1:${#value}-2}"
+      fi
+      if [ -n "$section" ]; then
+        seed override "o$n" "$section.$key=$value"
+      else
+        seed override "o$n" "$key=$value"
+      fi
+    fi
   done <"$f"
 done
 # A few unit strings the docs name (docs/units.md).
@@ -45,7 +47,7 @@ for q in "350000 ft" "171nmi" "-1.5deg" "24431ft/s" "3.986004418e14 m3/s2" "1.55
   "1.396 ft2" "8 in" "300 kg/m2" "0.0023769 slug/ft3" "2 %" "7.2921159e-5 rad/s" "1 lbf/ft2" \
   "288.15 K" "518.67 degR" "1e-3"; do
   i=$((i + 1))
-  printf '%s' "$q" | seed quantity "doc$i"
+  seed quantity "doc$i" "$q"
 done
 # The legacy files.
 for d in examples/legacy/*/; do

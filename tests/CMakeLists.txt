@@ -63,12 +63,23 @@ if(VALGRIND_PROGRAM AND NOT REENTRY_SANITIZE AND NOT REENTRY_FUZZ)
   set_tests_properties(valgrind.legacy_sts4 PROPERTIES LABELS valgrind TIMEOUT 300)
 endif()
 
-# A few seconds of every libFuzzer target (docs/reliability.md). The targets are built by
-# scripts/test.sh in a separate clang configure (build-fuzz/); this test builds nothing and is
-# skipped when they are absent.
+# 30 s of every libFuzzer target (issue 7's smoke run; docs/reliability.md), one test per target
+# so that CTest runs two at a time on 2 cores. The targets are built by scripts/test.sh in a
+# separate clang configure (`scripts/fuzz.sh --build`, build-fuzz/); these tests build nothing and
+# are skipped when the targets are absent. Not in a sanitizer build (the targets carry ASan and
+# UBSan themselves).
 set(REENTRY_FUZZ_BUILD_DIR "${PROJECT_SOURCE_DIR}/build-fuzz"
     CACHE PATH "The clang build holding the libFuzzer targets, for fuzz.smoke")
-add_test(NAME fuzz.smoke
-         COMMAND ${CMAKE_COMMAND} -E env REENTRY_FUZZ_BUILD=${REENTRY_FUZZ_BUILD_DIR}
-                 bash ${PROJECT_SOURCE_DIR}/scripts/fuzz.sh --smoke 3)
-set_tests_properties(fuzz.smoke PROPERTIES LABELS fuzz SKIP_RETURN_CODE 77 TIMEOUT 300)
+set(REENTRY_FUZZ_SMOKE_SECONDS 30 CACHE STRING "Seconds of each libFuzzer target in fuzz.smoke")
+if(NOT REENTRY_SANITIZE AND NOT REENTRY_FUZZ)
+  file(GLOB fuzz_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/fuzz/fuzz_*.cpp)
+  foreach(source ${fuzz_sources})
+    get_filename_component(name ${source} NAME_WE)
+    string(REGEX REPLACE "^fuzz_" "" name ${name})
+    add_test(NAME fuzz.smoke.${name}
+             COMMAND ${CMAKE_COMMAND} -E env REENTRY_FUZZ_BUILD=${REENTRY_FUZZ_BUILD_DIR}
+                     bash ${PROJECT_SOURCE_DIR}/scripts/fuzz.sh --smoke
+                     ${REENTRY_FUZZ_SMOKE_SECONDS} ${name})
+    set_tests_properties(fuzz.smoke.${name} PROPERTIES LABELS fuzz SKIP_RETURN_CODE 77 TIMEOUT 300)
+  endforeach()
+endif()
