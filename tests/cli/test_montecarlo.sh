@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # `reentry montecarlo`: exit codes, the --json summary, determinism across thread and process
-# counts (bit-identical CSV), --replay, and interruption by SIGINT (a complete last line, the
-# count reported). Usage: bash test_montecarlo.sh PATH_TO_reentry SOURCE_DIR
+# counts (bit-identical CSV) and --replay (interruption: test_interrupt.sh).
+# Usage: bash test_montecarlo.sh PATH_TO_reentry SOURCE_DIR
 #
 # References: docs/montecarlo.md (the fields); STYLE.md 7 (sample i is a pure function of
 # (seed, i)); E. B. Wilson, JASA 22 (1927) (the interval must hold the observed fraction).
@@ -88,32 +88,7 @@ PY
 [ "$(wc -l <"$work/replay.csv")" -gt 50 ] || fail "--replay wrote no trajectory"
 head -1 "$work/replay.csv" | grep -q '^time_s,altitude_m' || fail "--replay: not a trajectory CSV"
 
-# Interruption: SIGINT once rows are being written (not a fixed delay: on a loaded machine the
-# program may not have installed its handler after a few seconds); a complete last line and the
-# count reported.
-"$reentry" montecarlo "$scenario" --samples 1000000 --seed 3 --threads 2 \
-  --out "$work/int.csv" --json >"$work/int.json" 2>"$work/int.err" &
-pid=$!
-for _ in $(seq 1 600); do
-  [ -f "$work/int.csv.partial" ] && [ "$(wc -l <"$work/int.csv.partial")" -ge 20 ] && break
-  sleep 0.1
-done
-kill -INT "$pid"
-set +e
-wait "$pid"
-status=$?
-set -e
-[ "$status" -eq 1 ] || fail "interrupted: expected exit 1, got $status ($(cat "$work/int.err"))"
-grep -q "interrupted" "$work/int.err" || fail "interrupted: no message"
-check "$work/int.json" 'j["interrupted"] and 0 < j["samples_finished"] < 1000000' "interrupted counts"
-finished=$(json "$work/int.json" 'j["samples_finished"]')
-[ "$(wc -l <"$work/int.csv")" -eq $((finished + 1)) ] || fail "interrupted: rows != samples_finished"
-[ "$(tail -c 1 "$work/int.csv" | od -An -c | tr -d ' ')" = '\n' ] || fail "last line not complete"
-"$py" -c 'import csv,sys; r=list(csv.reader(open(sys.argv[1]))); n=len(r[0]); assert all(len(x)==n for x in r); assert [int(x[0]) for x in r[1:]] == list(range(len(r)-1))' "$work/int.csv" ||
-  fail "interrupted: the rows are not a complete contiguous prefix"
-# The prefix equals an uninterrupted run's first rows.
-"$reentry" montecarlo "$scenario" --samples 10 --seed 3 --threads 1 --out "$work/ten.csv" >/dev/null
-[ "$(head -11 "$work/int.csv")" = "$(cat "$work/ten.csv")" ] || fail "interrupted prefix differs"
+# Interruption by SIGINT and SIGTERM: tests/cli/test_interrupt.sh.
 
 # MPI: 2 ranks give the same rows as one process (when built with MPI and mpirun exists).
 if command -v mpirun >/dev/null && "$reentry" montecarlo --help >/dev/null 2>&1 &&

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# `reentry sweep`: exit codes, --json fields, the CSV header's units, grid order, invalid points,
-# and SIGINT/SIGTERM writing the finished rows.
+# `reentry sweep`: exit codes, --json fields, the CSV header's units, grid order, invalid points
+# (SIGINT/SIGTERM writing the finished rows: test_interrupt.sh).
 # Usage: bash test_sweep.sh PATH_TO_reentry SOURCE_DIR
 #
 # References: issue 5, "Sweeps" (the command line, one row per point with the varied values,
@@ -89,26 +89,6 @@ cmp -s "$work/grid.csv" "$work/grid1.csv" || fail "1 and 2 threads differ"
 "$reentry" sweep "$freeflyer" "${fast[@]}" --vary entry.flight_path_angle=-3deg:-3deg:1deg >"$work/table"
 grep -q "\[deg\]" "$work/table" && grep -q "\[kW/m2\]" "$work/table" || fail "table: $(cat "$work/table")"
 
-# SIGINT and SIGTERM: stop, write the finished rows in order, say how many, exit 1.
-for sig in INT TERM; do
-  "$reentry" sweep "$freeflyer" --vary entry.flight_path_angle=-2deg:-12deg:0.0001deg --threads 2 \
-    --out "$work/stopped.csv" >"$work/out" 2>"$work/err" &
-  pid=$!
-  sleep 1.5
-  kill -"$sig" "$pid"
-  code=0
-  wait "$pid" || code=$?
-  [ "$code" = 1 ] || fail "SIG$sig: exit $code; stderr: $(cat "$work/err")"
-  grep -q "stopped by SIG$sig: [0-9]* of 100001 points finished" "$work/err" ||
-    fail "SIG$sig note: $(cat "$work/err")"
-  rows=$(($(wc -l <"$work/stopped.csv") - 1))
-  grep -q "stopped by SIG$sig: $rows of" "$work/err" || fail "rows written ($rows) vs $(cat "$work/err")"
-  "$py" - "$work/stopped.csv" <<'PYEOF' || fail "SIG$sig: rows not in grid order"
-import csv, sys
-v = [float(r["entry.flight_path_angle_deg"]) for r in csv.DictReader(open(sys.argv[1]))]
-sys.exit(0 if v == sorted(v, reverse=True) and len(v) > 0 else 1)
-PYEOF
-done
-ls "$work" | grep -q '\.tmp' && fail "a temporary file was left behind"
+# SIGINT and SIGTERM: tests/cli/test_interrupt.sh.
 
 echo "test_sweep: all checks passed"
