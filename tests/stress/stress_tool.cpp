@@ -1,25 +1,41 @@
-// reentry_stress [COUNT [SEED]]: the randomized stress campaign (stress_case.hpp). Prints the
-// count of each outcome, the slowest case and every problem; exit 1 when any case had one.
+// reentry_stress [COUNT [SEED [FIRST]]]: the randomized stress campaign (stress_case.hpp) over
+// cases FIRST to FIRST + COUNT - 1 (FIRST 0 by default), so that a long campaign can be run in
+// pieces: case i is the same whatever the piece. Prints the count of each outcome, the slowest
+// case and every problem; the counts so far go to stderr every 1000 cases, so a campaign cut
+// short still has its figures. Exit 1 when any case had a problem.
 #include <fmt/format.h>
 
 #include <chrono>
+#include <cstdio>
 #include <cstdlib>
 #include <map>
 #include <string>
 
 #include "tests/stress/stress_case.hpp"
 
+namespace {
+
+std::string counts_text(const std::map<std::string, std::uint64_t>& counts) {
+  std::string out;
+  for (const auto& [name, n] : counts)
+    out += fmt::format("{}{} {}", out.empty() ? "" : ", ", name, n);
+  return out;
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
   using namespace reentry::stress;
   const std::uint64_t count = argc > 1 ? std::strtoull(argv[1], nullptr, 10) : 100000;
   const std::uint64_t seed = argc > 2 ? std::strtoull(argv[2], nullptr, 10) : 20261214;
+  const std::uint64_t first = argc > 3 ? std::strtoull(argv[3], nullptr, 10) : 0;
   const auto start = std::chrono::steady_clock::now();
   std::map<std::string, std::uint64_t> counts;
   std::uint64_t problems = 0;
   std::size_t max_steps_seen = 0;
   double slowest = 0.0;
-  std::uint64_t slowest_index = 0;
-  for (std::uint64_t i = 0; i < count; ++i) {
+  std::uint64_t slowest_index = first;
+  for (std::uint64_t i = first; i < first + count; ++i) {
     const stress_case c = draw_case(seed, i);
     const case_result r = run_case(c);
     if (!r.end) {
@@ -27,23 +43,28 @@ int main(int argc, char** argv) {
       if (!names_a_key(r.error)) {
         ++problems;
         fmt::print("PROBLEM {}: refused without naming the key: {}\n", c.label, r.error);
+        std::fflush(stdout);
       }
-      continue;
+    } else {
+      ++counts[reentry::to_string(*r.end)];
+      max_steps_seen = std::max(max_steps_seen, r.steps);
+      if (r.seconds > slowest)
+        slowest = r.seconds, slowest_index = i;
+      if (!r.problem.empty()) {
+        ++problems;
+        fmt::print("PROBLEM {}: {}\n", c.label, r.problem);
+        std::fflush(stdout);
+      }
     }
-    ++counts[reentry::to_string(*r.end)];
-    max_steps_seen = std::max(max_steps_seen, r.steps);
-    if (r.seconds > slowest)
-      slowest = r.seconds, slowest_index = i;
-    if (!r.problem.empty()) {
-      ++problems;
-      fmt::print("PROBLEM {}: {}\n", c.label, r.problem);
+    if ((i + 1 - first) % 1000 == 0) {
+      fmt::print(stderr, "reentry_stress: cases {} to {}: {}; problems {}\n", first, i,
+                 counts_text(counts), problems);
     }
-    if ((i + 1) % 10000 == 0)
-      fmt::print(stderr, "reentry_stress: {} of {}\n", i + 1, count);
   }
   const double wall =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  fmt::print("{} cases, seed {}, {:.1f} s wall\n", count, seed, wall);
+  fmt::print("{} cases ({} to {}), seed {}, {:.1f} s wall\n", count, first, first + count - 1, seed,
+             wall);
   for (const auto& [name, n] : counts)
     fmt::print("  {:<18} {}\n", name, n);
   fmt::print("most steps in one run: {} (max_steps = {})\n", max_steps_seen, k_max_steps);
