@@ -6,6 +6,7 @@
 
 #include "core/constants.hpp"
 #include "core/error.hpp"
+#include "core/number_text.hpp"
 #include "core/units.hpp"
 
 namespace reentry {
@@ -61,25 +62,25 @@ void validate_den_table(std::span<const thesis_density_layer> layers) {
       throw input_error(row + "a constant is not finite");
     }
     if (l.base_density_slug_ft3 <= 0.0) {
-      throw input_error(row + "base density " + std::to_string(l.base_density_slug_ft3) +
+      throw input_error(row + "base density " + number_text(l.base_density_slug_ft3) +
                         " must be positive");
     }
     if (l.molecular_weight <= 0.0) {
-      throw input_error(row + "molecular weight " + std::to_string(l.molecular_weight) +
+      throw input_error(row + "molecular weight " + number_text(l.molecular_weight) +
                         " must be positive");
     }
     if (l.p_degR + l.q_degR_per_ft * l.base_altitude_ft <= 0.0) {
       throw input_error(row + "temperature p + q z at the layer base must be positive");
     }
     if (i > 0 && !(l.base_altitude_ft < layers[i - 1].base_altitude_ft)) {
-      throw input_error(row + "base altitude " + std::to_string(l.base_altitude_ft) +
+      throw input_error(row + "base altitude " + number_text(l.base_altitude_ft) +
                         " ft is not below the previous row's " +
-                        std::to_string(layers[i - 1].base_altitude_ft) + " ft; rows must descend");
+                        number_text(layers[i - 1].base_altitude_ft) + " ft; rows must descend");
     }
   }
   if (layers.back().base_altitude_ft > 0.0) {
     throw input_error("DEN table: the last row's base altitude " +
-                      std::to_string(layers.back().base_altitude_ft) +
+                      number_text(layers.back().base_altitude_ft) +
                       " ft is above 0 ft; expected layers down to sea level");
   }
 }
