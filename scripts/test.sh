@@ -1,10 +1,48 @@
 #!/usr/bin/env bash
-# Every test: set up, build, run the whole CTest suite (unit, validation, lint, CLI).
+# Every test (docs/reliability.md). Three builds:
+#   build/       the program: the whole CTest suite (unit, validation, regression, lint, CLI, stress,
+#                Python, valgrind, and 30 s of every libFuzzer target from build-fuzz/);
+#   build-asan/  -DREENTRY_SANITIZE=ON: the unit, validation, regression, CLI and stress tests
+#                again under AddressSanitizer (with LeakSanitizer) and UndefinedBehaviorSanitizer;
+#   build-fuzz/  clang, the libFuzzer targets only (scripts/fuzz.sh --build).
+# Exit 0 only when both CTest runs pass and no sanitizer wrote a report.
 set -euo pipefail
 cd "$(dirname "$0")/.."
+# phase NAME: the seconds since the previous phase, kept for the summary line at the end.
+times=()
+phase() {
+  times+=("$1 $((SECONDS - ${last:-0})) s")
+  last=$SECONDS
+}
 scripts/setup.sh build
-# The libFuzzer targets are not built here (a second, clang build would take the suite past its
-# 10-minute budget on 2 cores): `scripts/fuzz.sh` builds and runs them (docs/reliability.md), and
-# the fuzz.smoke test runs them when build-fuzz/ holds them, and is skipped otherwise.
-cd build
-ctest --output-on-failure -j"$(nproc)" --timeout 600
+scripts/setup.sh build-asan -DREENTRY_SANITIZE=ON -DREENTRY_BUILD_BENCHMARKS=OFF
+scripts/fuzz.sh --build
+phase "builds"
+ctest_args=(--output-on-failure -j"$(nproc)" --timeout 600)
+status=0
+(cd build && ctest "${ctest_args[@]}") || status=1
+phase "suite"
+
+# A sanitizer report stops the program (halt_on_error, and -fno-sanitize-recover=all in the
+# build) with exit status 86, which no test expects. AddressSanitizer's and LeakSanitizer's reports
+# are also written to files in build-asan/sanitizer-reports/, so that one from a command whose
+# status a test ignored still fails the run (GCC's UBSan runtime prints to stderr only).
+reports="$PWD/build-asan/sanitizer-reports"
+rm -rf "$reports"
+mkdir -p "$reports"
+chmod 1777 "$reports"  # a test may run the program as the user nobody (test_bad_input.sh)
+(
+  export ASAN_OPTIONS="halt_on_error=1:detect_leaks=1:exitcode=86:log_path=$reports/asan"
+  export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1:exitcode=86"
+  cd build-asan && ctest "${ctest_args[@]}" -L '^(unit|validation|regression|cli|stress)$'
+) || status=1
+phase "sanitizer suite"
+if [ -n "$(ls -A "$reports")" ]; then
+  for f in "$reports"/*; do
+    echo "== sanitizer report $f"
+    cat "$f"
+  done
+  status=1
+fi
+echo "test.sh: $(IFS=,; echo "${times[*]}" | sed 's/,/, /g'); exit $status"
+exit $status
