@@ -24,7 +24,12 @@ foreach(target reentry_stress_tests reentry_stress)
   target_link_libraries(${target} PRIVATE reentry_io reentry_core fmt::fmt reentry_build_flags)
 endforeach()
 target_link_libraries(reentry_stress_tests PRIVATE GTest::gtest_main)
-gtest_discover_tests(reentry_stress_tests PROPERTIES LABELS stress DISCOVERY_TIMEOUT 60)
+if(REENTRY_SANITIZE)
+  # 250 cases under the sanitizers keep scripts/test.sh's two suites within 10 minutes on 2 cores.
+  target_compile_definitions(reentry_stress_tests PRIVATE REENTRY_STRESS_CASES=250)
+endif()
+# COST: the longest test starts first, also in a fresh build directory with no timings yet.
+gtest_discover_tests(reentry_stress_tests PROPERTIES LABELS stress COST 1000 DISCOVERY_TIMEOUT 60)
 
 # Lint: clang-format on every source, and the core library's no-I/O rule.
 add_test(NAME lint.clang_format
