@@ -18,7 +18,9 @@ struct ordered_run_settings {
   const std::atomic<bool>* stop = nullptr;  // when it turns true no new task starts
 };
 
-// compute(k) for k = 0, 1, ..., count - 1; consume(result) in increasing k. When *stop turns true,
+// compute(k) for k = 0, 1, ..., count - 1; consume(result) in increasing k, on the calling thread
+// (so MPI calls may be made from consume). With one thread both run on the caller, alternately,
+// with no pool. When *stop turns true,
 // tasks already started finish and are consumed, no new one starts: what is consumed is always
 // the prefix 0..n-1 of every task started, and n is returned. An exception thrown by compute or
 // consume stops the run and is rethrown here after every thread has joined.

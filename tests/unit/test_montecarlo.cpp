@@ -387,6 +387,63 @@ TEST(MonteCarloSamples, StopKeepsAContiguousPrefix) {
     EXPECT_EQ(seen[i], i);
 }
 
+// One thread runs inline: the stop raised while task 10 runs is seen before task 11 starts, so
+// exactly 0..10 are consumed (a pool would also finish tasks already claimed).
+TEST(MonteCarloSamples, OneThreadStopsRightAfterTheTaskThatRaisedIt) {
+  std::atomic<bool> stop{false};
+  std::vector<std::uint64_t> seen;
+  const std::size_t done = io::run_ordered(
+      1000,
+      [&](std::size_t i) {
+        stop = stop || i == 10;
+        sample_result r;
+        r.index = i;
+        return r;
+      },
+      [&](sample_result&& r) { seen.push_back(r.index); },
+      {.threads = 1, .window = 0, .stop = &stop});
+  EXPECT_EQ(done, 11u);
+  ASSERT_EQ(seen.size(), 11u);
+  EXPECT_EQ(seen.back(), 10u);
+}
+
+// Every result consumed once and in order when the ring is small against the thread count and
+// results are delivered in batches (the consumer wakes per batch, the ring wraps many times).
+TEST(MonteCarloSamples, SmallRingDeliversEveryResultOnceInOrder) {
+  for (const std::size_t window : {1u, 2u, 5u, 64u}) {
+    std::vector<std::uint64_t> seen;
+    const std::size_t done = io::run_ordered(
+        5000,
+        [&](std::size_t i) {
+          sample_result r;
+          r.index = i;
+          return r;
+        },
+        [&](sample_result&& r) { seen.push_back(r.index); },
+        {.threads = 3, .window = window, .stop = nullptr});
+    EXPECT_EQ(done, 5000u);
+    ASSERT_EQ(seen.size(), 5000u);
+    for (std::size_t i = 0; i < seen.size(); ++i)
+      ASSERT_EQ(seen[i], i) << "window " << window;
+  }
+}
+
+// An exception from a task ends the run and is rethrown once every thread has joined.
+TEST(MonteCarloSamples, AnExceptionInATaskIsRethrown) {
+  std::size_t consumed = 0;
+  EXPECT_THROW(
+      (void)io::run_ordered(
+          1000,
+          [&](std::size_t i) {
+            if (i == 100)
+              throw input_error("task 100");
+            return sample_result{};
+          },
+          [&](sample_result&&) { ++consumed; }, {.threads = 2, .window = 8, .stop = nullptr}),
+      input_error);
+  EXPECT_LE(consumed, 100u);
+}
+
 TEST(MonteCarloSummary, CountsOutcomesAndLimits) {
   summary_accumulator acc({.max_load_g = 2.0});
   for (int i = 0; i < 10; ++i) {
