@@ -43,7 +43,7 @@ void BM_montecarlo_run(benchmark::State& state) {
   const auto threads = static_cast<unsigned>(state.range(0));
   constexpr std::size_t n = 2000;
   for (auto _ : state) {
-    reentry::analysis::summary_accumulator summary({.max_load_g = 4.0}, n);
+    reentry::analysis::summary_accumulator summary({.max_load_g = 4.0});
     std::size_t bytes = 0;
     reentry::io::run_ordered(
         n, [&](std::size_t i) { return reentry::analysis::run_sample(plan(), 1, i); },

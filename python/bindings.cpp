@@ -649,7 +649,7 @@ py::dict montecarlo(const py::object& what, std::size_t samples, std::uint64_t s
             .interrupted = false,
             .threads = io::resolve_threads(static_cast<unsigned>(thread_count)),
             .processes = 1};
-    summary.emplace(limits, samples);
+    summary.emplace(limits);
     std::optional<io::streamed_file> csv;
     if (!a.out.empty()) {
       csv.emplace(a.out);

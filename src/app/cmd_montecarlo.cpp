@@ -24,6 +24,7 @@
 #include "io/ordered_runner.hpp"
 #include "io/output_file.hpp"
 #include "io/scenario_file.hpp"
+#include "io/spill_value_store.hpp"
 #include "io/streamed_file.hpp"
 #include "io/trajectory_output.hpp"
 
@@ -150,7 +151,9 @@ int run_montecarlo(const montecarlo_cli& o) {
       .interrupted = false,
       .threads = io::resolve_threads(o.threads ? o.threads : mpi.default_threads()),
       .processes = mpi.size()};
-  analysis::summary_accumulator summary(limits, mpi.rank() == 0 ? o.samples : 0);
+  // The samples' values for the summary go to a file, not memory (docs/performance.md).
+  analysis::summary_accumulator summary(
+      limits, std::make_unique<io::spill_value_store>(analysis::summary_quantity_count));
   std::optional<io::streamed_file> csv;
   if (mpi.rank() == 0 && !o.out.empty()) {
     csv.emplace(o.out);
@@ -199,7 +202,8 @@ void add_montecarlo_command(CLI::App& app, context& ctx) {
       ->required();
   cmd->add_option("--samples", o->samples, "the number of samples");
   cmd->add_option("--seed", o->seed, "the master seed (default 1)");
-  cmd->add_option("--threads", o->threads, "threads per process (default: every core)");
+  cmd->add_option("--threads", o->threads, "threads per process (default: every core)")
+      ->check(CLI::Range(1u, 1024u));
   cmd->add_option("--out", o->out,
                   "write the per-sample CSV here (with --replay: the sample's trajectory)");
   cmd->add_flag("--json", o->json, "print the summary as one JSON object (SI)");

@@ -1,5 +1,7 @@
 #include "core/analysis/montecarlo_summary.hpp"
 
+#include <stdexcept>
+
 namespace reentry::analysis {
 
 const char* to_string(summary_quantity q) {
@@ -22,9 +24,12 @@ const char* to_string(summary_quantity q) {
   return "?";
 }
 
-summary_accumulator::summary_accumulator(limits l, std::size_t expected_samples) : m_limits(l) {
-  for (auto& v : m_values)
-    v.reserve(expected_samples);
+summary_accumulator::summary_accumulator(limits l, std::unique_ptr<value_store> store)
+    : m_limits(l),
+      m_values(store ? std::move(store)
+                     : std::make_unique<memory_value_store>(summary_quantity_count)) {
+  if (m_values->width() != summary_quantity_count || m_values->size() != 0)
+    throw std::logic_error("summary_accumulator: the store must be empty, of width 7");
 }
 
 void summary_accumulator::add(const sample_result& r) {
@@ -35,8 +40,8 @@ void summary_accumulator::add(const sample_result& r) {
   const double values[summary_quantity_count] = {
       r.peak_load_g,      r.peak_heat_flux_w_m2, r.heat_load_j_m2, r.end_velocity_m_s,
       r.end_latitude_rad, r.end_longitude_rad,   r.downrange_m};
-  for (std::size_t q = 0; q < summary_quantity_count; ++q)
-    m_values[q].push_back(values[q]);
+  m_values->append(values);
+  m_statistics.clear();
   if (m_limits.max_load_g && r.peak_load_g > *m_limits.max_load_g)
     ++m_load_breaking;
   if (m_limits.max_heat_flux_w_m2 && r.peak_heat_flux_w_m2 > *m_limits.max_heat_flux_w_m2)
@@ -46,7 +51,9 @@ void summary_accumulator::add(const sample_result& r) {
 }
 
 summary_statistics summary_accumulator::statistics(summary_quantity q) const {
-  return summarize(m_values[static_cast<std::size_t>(q)]);
+  if (m_statistics.empty())
+    m_statistics = summarize_columns(*m_values);
+  return m_statistics[static_cast<std::size_t>(q)];
 }
 
 limit_result summary_accumulator::make(std::size_t breaking) const {

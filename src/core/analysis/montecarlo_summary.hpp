@@ -1,14 +1,17 @@
 #pragma once
 // The summary of a Monte Carlo, accumulated one sample at a time in index order (so it is the
-// same for any number of threads or processes). Memory: 7 doubles (56 bytes) per flown sample,
-// kept for the exact percentiles; counters otherwise.
+// same for any number of threads or processes). The 7 quantities of each flown sample go to a
+// value_store, read back in passes for the exact statistics: in memory by default (56 bytes a
+// sample), or a store of the caller's (io/spill_value_store: memory independent of the count).
 #include <array>
 #include <cstddef>
+#include <memory>
 #include <optional>
 #include <vector>
 
 #include "core/analysis/montecarlo.hpp"
 #include "core/analysis/statistics.hpp"
+#include "core/analysis/value_store.hpp"
 
 namespace reentry::analysis {
 
@@ -39,16 +42,17 @@ struct limit_result {
 
 class summary_accumulator {
  public:
-  explicit summary_accumulator(limits l = {}, std::size_t expected_samples = 0);
+  explicit summary_accumulator(limits l = {}, std::unique_ptr<value_store> store = nullptr);
 
   // Adds the next sample (index order is the caller's duty).
   void add(const sample_result& r);
 
   [[nodiscard]] std::size_t finished() const { return m_finished; }
-  [[nodiscard]] std::size_t flown() const { return m_values[0].size(); }
+  [[nodiscard]] std::size_t flown() const { return m_values->size(); }
   [[nodiscard]] std::size_t count(sample_outcome o) const {
     return m_outcomes[static_cast<std::size_t>(o)];
   }
+  // Computed for all quantities at the first call after an add (passes over the store).
   [[nodiscard]] summary_statistics statistics(summary_quantity q) const;
   [[nodiscard]] const limits& limit_values() const { return m_limits; }
   // Present for the limits given.
@@ -62,7 +66,8 @@ class summary_accumulator {
   limits m_limits;
   std::size_t m_finished = 0;
   std::array<std::size_t, sample_outcome_count> m_outcomes{};
-  std::array<std::vector<double>, summary_quantity_count> m_values;
+  std::unique_ptr<value_store> m_values;
+  mutable std::vector<summary_statistics> m_statistics;  // empty: not computed since the last add
   std::size_t m_load_breaking = 0;
   std::size_t m_heat_flux_breaking = 0;
   std::size_t m_heat_load_breaking = 0;

@@ -4,6 +4,9 @@
 // order, so the result does not depend on the number of threads or processes).
 #include <cstddef>
 #include <span>
+#include <vector>
+
+#include "core/analysis/value_store.hpp"
 
 namespace reentry::analysis {
 
@@ -25,9 +28,16 @@ struct summary_statistics {
   double p99 = 0.0;
 };
 
-// Of `values` (any order; copied and sorted inside). Mean and standard deviation by two passes
-// (the second on deviations from the mean). Empty input: count 0, every field 0.
+// Of `values` (any order). Mean and standard deviation by two passes (the second on deviations
+// from the mean). Empty input: count 0, every field 0. The same as summarize_columns of one column.
 summary_statistics summarize(std::span<const double> values);
+
+// summarize() of each column of the store's rows, computed in passes over the store with memory
+// independent of its size: the sums in row order, then the order statistics the percentiles need
+// by radix selection (the values' bits taken as ordered 64-bit keys, 8 bits a pass), so every
+// figure is exact (what sorting would give) and the same for any way the rows are stored.
+// Values must not be NaN.
+std::vector<summary_statistics> summarize_columns(const value_store& store);
 
 struct proportion_interval {
   double estimate = 0.0;  // k / n
