@@ -7,10 +7,12 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <sstream>
 #include <utility>
 
 #include "core/error.hpp"
+#include "core/units.hpp"
 
 namespace reentry::io {
 namespace {
@@ -275,20 +277,34 @@ double parse_in_key_unit(const varied_key& key, std::string_view text, std::stri
 }
 
 double parse_load_limit_g(std::string_view text, std::string_view option) {
-  std::string_view t = trim(text);
+  const std::string_view t = trim(text);
   const std::string what = fmt::format("{} {}", option, text);
-  if (!t.empty() && t.back() == 'g')
-    t = trim(t.substr(0, t.size() - 1));
-  double g = 0.0;
-  try {
-    g = parse_quantity(t, dimensions::dimensionless, what);
-  } catch (const input_error&) {
-    throw input_error(fmt::format(
-        "{}: expected a load factor in g, e.g. 4g or \"4 g\" (the sensed load, as load_g)", what));
+  const auto g_multiple = [](std::string_view number,
+                             const std::string& w) -> std::optional<double> {
+    try {
+      return parse_quantity(number, dimensions::dimensionless, w);
+    } catch (const input_error&) {
+      return std::nullopt;
+    }
+  };
+  std::optional<double> g;
+  if (!t.empty() && t.back() == 'g')  // "4g", "4 g"; "4 kg" falls through to the error
+    g = g_multiple(trim(t.substr(0, t.size() - 1)), what);
+  if (!g)
+    g = g_multiple(t, what);
+  if (!g) {
+    try {
+      g = parse_quantity(t, dimensions::acceleration, what) / units::standard_gravity;
+    } catch (const input_error&) {
+      throw input_error(
+          fmt::format("{}: expected a load factor in g, e.g. 4g or \"4 g\", or an "
+                      "acceleration, e.g. \"39.2 m/s2\" (the sensed load, as load_g)",
+                      what));
+    }
   }
-  if (!(g > 0.0))
+  if (!(*g > 0.0))
     throw input_error(fmt::format("{}: the load limit must be greater than 0 g", what));
-  return g;
+  return *g;
 }
 
 double parse_positive(std::string_view text, dimension expected, std::string_view option) {

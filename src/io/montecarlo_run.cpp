@@ -6,33 +6,11 @@
 
 #include "core/error.hpp"
 #include "core/units.hpp"
+#include "io/design_inputs.hpp"
 #include "io/dispersion_file.hpp"
 #include "io/quantity.hpp"
 
 namespace reentry::io {
-namespace {
-
-// "4g", "4 g" or "4": multiples of standard gravity; or an acceleration, "39.2 m/s2".
-double parse_load_limit(std::string_view text) {
-  std::string_view t = text;
-  while (!t.empty() && (t.back() == ' ' || t.back() == '\t'))
-    t.remove_suffix(1);
-  if (!t.empty() && t.back() == 'g') {
-    std::string_view number = t.substr(0, t.size() - 1);
-    try {
-      return parse_quantity(number, dimensions::dimensionless, "--max-load");
-    } catch (const input_error&) {
-      // Not "<number>g": an acceleration below, or its error.
-    }
-  }
-  try {
-    return parse_quantity(t, dimensions::dimensionless, "--max-load");
-  } catch (const input_error&) {
-    return parse_quantity(t, dimensions::acceleration, "--max-load") / units::standard_gravity;
-  }
-}
-
-}  // namespace
 
 analysis::dispersion_plan read_montecarlo_plan(const std::string& path,
                                                const std::vector<override_setting>& overrides) {
@@ -56,11 +34,11 @@ analysis::limits parse_montecarlo_limits(std::string_view max_load, std::string_
                                          std::string_view max_heat_load) {
   analysis::limits l;
   if (!max_load.empty())
-    l.max_load_g = parse_load_limit(max_load);
+    l.max_load_g = parse_load_limit_g(max_load, "--max-load");
   if (!max_heat_flux.empty())
-    l.max_heat_flux_w_m2 = parse_quantity(max_heat_flux, dimensions::heat_flux, "--max-heat-flux");
+    l.max_heat_flux_w_m2 = parse_positive(max_heat_flux, dimensions::heat_flux, "--max-heat-flux");
   if (!max_heat_load.empty())
-    l.max_heat_load_j_m2 = parse_quantity(max_heat_load, dimensions::heat_load, "--max-heat-load");
+    l.max_heat_load_j_m2 = parse_positive(max_heat_load, dimensions::heat_load, "--max-heat-load");
   return l;
 }
 

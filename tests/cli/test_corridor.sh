@@ -41,7 +41,7 @@ expect_exit() {
 # Bad input: exit 2 with the value named.
 expect_exit 2 "--within FROM:TO is required" corridor "$freeflyer" --vary vehicle.mass --max-load 4g
 expect_exit 2 "expected a load factor in g" corridor "$freeflyer" --vary entry.flight_path_angle \
-  --max-load "39 m/s2"
+  --max-load "4 kg"
 expect_exit 2 "a heat flux" corridor "$freeflyer" --vary entry.flight_path_angle --max-heat-flux "500 kW"
 expect_exit 2 "not a numeric scenario key" corridor "$freeflyer" --vary entry.angle --max-load 4g
 expect_exit 2 "two values FROM:TO" corridor "$freeflyer" --vary entry.flight_path_angle \

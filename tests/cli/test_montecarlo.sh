@@ -35,6 +35,15 @@ grep -q -- "--samples" "$work/err" || fail "no --samples: the message does not n
 [ $? -eq 2 ] || fail "a missing scenario: expected exit 2"
 "$reentry" montecarlo "$scenario" --samples 2 --max-load 4parsec >/dev/null 2>&1
 [ $? -eq 2 ] || fail "a bad --max-load: expected exit 2"
+# The corridor's rule for a load limit (io/design_inputs parse_load_limit_g): > 0 g.
+"$reentry" montecarlo "$scenario" --samples 2 --max-load 0g >/dev/null 2>"$work/err"
+[ $? -eq 2 ] || fail "--max-load 0g: expected exit 2"
+grep -q "greater than 0 g" "$work/err" || fail "--max-load 0g: $(cat "$work/err")"
+"$reentry" montecarlo "$scenario" --samples 2 --max-heat-flux "-1 W/m2" >/dev/null 2>&1
+[ $? -eq 2 ] || fail "a negative --max-heat-flux: expected exit 2"
+"$reentry" montecarlo "$scenario" --samples 2 --threads 0 >/dev/null 2>"$work/err"
+[ $? -eq 2 ] || fail "--threads 0: expected exit 2"
+grep -q -- "--threads" "$work/err" || fail "--threads 0: the message does not name it"
 printf '[dispersions]\n"vehicle.mass" = { normal = "2 deg" }\n' | cat "$source_dir/examples/freeflyer-3deg.toml" - >"$work/bad.toml"
 "$reentry" montecarlo "$work/bad.toml" --samples 2 >/dev/null 2>"$work/err"
 [ $? -eq 2 ] || fail "a bad dispersion: expected exit 2"
@@ -61,6 +70,10 @@ for q in peak_load_g peak_heat_flux_w_m2 heat_load_j_m2 end_velocity_m_s end_lat
 done
 check "$work/s1.json" 'j["limits"]["max_load_g"]["ci95_lower"] <= j["limits"]["max_load_g"]["fraction"] <= j["limits"]["max_load_g"]["ci95_upper"]' "load CI"
 check "$work/s1.json" '"max_heat_flux_w_m2" in j["limits"]' "heat-flux limit"
+# A limit given as an acceleration: 3.3 g0 = 3.3 x 9.80665 m/s2 = 32.361945 m/s2 (g0 exact, CGPM
+# 1901), the same limit to rounding.
+"$reentry" montecarlo "$scenario" --samples 2 --seed 7 --max-load "32.361945 m/s2" --json >"$work/a.json"
+check "$work/a.json" 'abs(j["limits"]["max_load_g"]["limit"] - 3.3) < 1e-12' "a load limit in m/s2"
 # The fraction agrees with the rows.
 breaking=$("$py" -c 'import csv,sys; r=list(csv.DictReader(open(sys.argv[1]))); print(sum(float(x["peak_load_g"])>3.3 for x in r))' "$work/t1.csv")
 check "$work/s1.json" "j['limits']['max_load_g']['breaking'] == $breaking" "load breaking count"

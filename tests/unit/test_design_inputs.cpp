@@ -91,7 +91,10 @@ TEST(DesignInputs, RangesTolerancesAndLimits) {
   EXPECT_EQ(parse_load_limit_g("4g", "--max-load"), 4.0);
   EXPECT_EQ(parse_load_limit_g("4 g", "--max-load"), 4.0);
   EXPECT_EQ(parse_load_limit_g("4", "--max-load"), 4.0);
-  EXPECT_THROW(parse_load_limit_g("4 m/s2", "--max-load"), input_error);
+  // An acceleration is divided by g0 = 9.80665 m/s2 (exact by definition, CGPM 1901).
+  EXPECT_DOUBLE_EQ(parse_load_limit_g("39.2266 m/s2", "--max-load"), 4.0);
+  EXPECT_THROW(parse_load_limit_g("4 kg", "--max-load"), input_error);
+  EXPECT_THROW(parse_load_limit_g("0 m/s2", "--max-load"), input_error);
   EXPECT_THROW(parse_load_limit_g("-1g", "--max-load"), input_error);
   EXPECT_DOUBLE_EQ(parse_positive("500 kW/m2", dimensions::heat_flux, "--max-heat-flux"), 5e5);
   EXPECT_DOUBLE_EQ(parse_positive("50 W/cm2", dimensions::heat_flux, "--max-heat-flux"), 5e5);
