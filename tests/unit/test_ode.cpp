@@ -619,7 +619,14 @@ TEST(OdeEvents, ResetAfterABounceRestartsTheDerivative) {
     EXPECT_EQ(rk.accepted_steps(), steps);  // the counters go on
     EXPECT_EQ(rk.t_previous(), t);
     EXPECT_EQ(rk.dydt(), (state_fall{y[1], -g0}));
-    EXPECT_GT(rk.next_step_size(), 0.0);  // keeps its step size
+    const double kept = rk.next_step_size();
+    EXPECT_GT(kept, 0.0);  // keeps its step size
+    // Or starts from the step size given (what the engine does after a breakpoint, where the
+    // step that crossed it proposed a sliver), and refuses a negative one.
+    embedded_rk<2> copy = rk;
+    copy.reset(f, t, y, 4.0 * kept);
+    EXPECT_EQ(copy.next_step_size(), 4.0 * kept);
+    EXPECT_THROW(copy.reset(f, t, y, -1.0), input_error);
     // The apex: the velocity crosses 0 downwards; g(t, y) form.
     const auto velocity = [](double, const state_fall& s) { return s[1]; };
     double v_before = rk.y()[1];

@@ -46,6 +46,28 @@ TEST(TrajectoryThesisCases, RunToTheLowestAltitudeWithoutFailure) {
   }
 }
 
+// Issue #4: breakpoints must not spoil step control. The thesis model's density jumps by up to
+// 0.55% at its layer bases; the Freeflyer, entering at 350,000 ft, crosses 9 of them above
+// 10,000 ft (DEN.DAT: 328,000, 295,000, 262,000, 207,000, 172,000, 154,000, 98,000, 66,000 and
+// 36,000 ft). Each costs the step aimed short of it, the sliver across it and at most one
+// rejection. The yardstick is the same run in the smooth US 1976 model (no jumps, a
+// similar profile): 193 steps and 1 rejection with DOPRI5 at rtol = atol = 1e-8. Before the
+// step size was restored after a crossing and the approach aimed short, the thesis run took
+// 263 steps with 17 rejections (commit 0830eb6); now 214 with 6.
+TEST(TrajectoryThesisCases, LayerBasesCostAFewStepsEach) {
+  const std::vector<io::override_setting> tight = {{"integrator.relative_tolerance", "1e-8"},
+                                                   {"integrator.absolute_tolerance", "1e-8"}};
+  auto smooth_overrides = tight;
+  smooth_overrides.push_back({"atmosphere.model", "us1976"});
+  const auto thesis = run_trajectory(example("freeflyer-3deg", tight), {.record_samples = false});
+  const auto smooth =
+      run_trajectory(example("freeflyer-3deg", smooth_overrides), {.record_samples = false});
+  ASSERT_EQ(thesis.end, outcome::stop_altitude);
+  constexpr std::size_t crossings = 9;
+  EXPECT_LE(thesis.steps, smooth.steps + 3 * crossings);
+  EXPECT_LE(thesis.rejected_steps, smooth.rejected_steps + crossings);
+}
+
 TEST(TrajectoryThesisCases, ConvergeAsTheToleranceTightens) {
   // Issue #4: peak load and end state to 1e-8 relative at rtol 1e-12 (against 1e-13).
   // Measured: 4e-12 on the peak, 3e-14 on the end speed and time.

@@ -107,83 +107,92 @@ std::optional<double> mach_number(const atmosphere_sample& air, double speed_m_s
   return std::nullopt;
 }
 
+// One computation of the air's forces for the right-hand side, evaluate() and peaks(), so that
+// the load and heat flux the engine tracks are the bits of those it reports.
+[[gnu::always_inline]] inline entry_dynamics::air_forces entry_dynamics::air_forces_at(
+    double t, const entry_state& y, bool full) const {
+  air_forces f;  // (not f{}: zeroing the members set below anyway showed in the profile)
+  const vec3 r{y[0], y[1], y[2]};
+  f.relative_velocity_m_s = vec3{y[3], y[4], y[5]} - cross(omega(), r);
+  f.altitude_m = m_geodetic ? geodetic_altitude(r, m_ellipsoid) : norm(r) - m_radius;
+  // Density alone (atmosphere_model::density, the same bits as sample()'s) unless more is needed.
+  const atmosphere_model& model = *m_s->atmosphere.model;
+  const bool needs_mach = !m_constant_aero && m_s->aero.needs_mach();
+  f.air = full || needs_mach ? model.sample(f.altitude_m)
+                             : atmosphere_sample{.density_kg_m3 = model.density(f.altitude_m)};
+  const double v = norm(f.relative_velocity_m_s);
+  f.relative_speed_m_s = v;
+  f.aero = m_s->aero.constant_coefficients();
+  double sb = m_constant_sin_bank, cb = m_constant_cos_bank;
+  if (!m_constant_aero) {
+    // (Mach only where the table is keyed by it, so the coefficients do not depend on `full`.)
+    const double mach = needs_mach ? mach_number(f.air, v).value_or(0.0) : 0.0;
+    f.aero = m_s->aero.at({.altitude_m = f.altitude_m, .mach = mach, .time_s = t});
+    sb = std::sin(f.aero.bank_rad);
+    cb = std::cos(f.aero.bank_rad);
+  }
+  if (v > 0.0) {
+    const double qs_m = 0.5 * f.air.density_kg_m3 * v * v * m_area_over_mass;
+    f.acceleration_m_s2 =
+        aerodynamic_acceleration(r, f.relative_velocity_m_s, v, qs_m, f.aero, sb, cb);
+    if (!m_canopies.empty()) {
+      // Canopy drag along the air-relative velocity: q CD_S / m, with q S/m = qs_m / A.
+      f.parachute_drag_area_m2 = parachute_drag_area(t);
+      f.acceleration_m_s2 += f.relative_velocity_m_s * (-qs_m * f.parachute_drag_area_m2 /
+                                                        (m_s->vehicle.reference_area_m2 * v));
+    }
+    f.heat_flux_w_m2 = m_heating_factor * std::sqrt(f.air.density_kg_m3) * v * v * v;
+  }
+  return f;
+}
+
 point_values entry_dynamics::evaluate(double t, const entry_state& y) const {
+  const air_forces f = air_forces_at(t, y, true);
   point_values p{};
   p.position_m = {y[0], y[1], y[2]};
   p.velocity_m_s = {y[3], y[4], y[5]};
   p.heat_load_j_m2 = y[6];
-  p.altitude_m = altitude(y);
-  p.relative_velocity_m_s = p.velocity_m_s - cross(omega(), p.position_m);
+  p.altitude_m = f.altitude_m;
+  p.relative_velocity_m_s = f.relative_velocity_m_s;
   p.speed_m_s = norm(p.velocity_m_s);
-  const double v = norm(p.relative_velocity_m_s);
-  p.relative_speed_m_s = v;
-
-  const atmosphere_sample air = m_s->atmosphere.model->sample(p.altitude_m);
-  p.density_kg_m3 = air.density_kg_m3;
-  p.mach = mach_number(air, v);
-  p.dynamic_pressure_pa = 0.5 * air.density_kg_m3 * v * v;
-  p.aero = m_s->aero.at({.altitude_m = p.altitude_m, .mach = p.mach.value_or(0.0), .time_s = t});
-
+  p.relative_speed_m_s = f.relative_speed_m_s;
+  p.density_kg_m3 = f.air.density_kg_m3;
+  p.mach = mach_number(f.air, f.relative_speed_m_s);
+  p.dynamic_pressure_pa = 0.5 * f.air.density_kg_m3 * f.relative_speed_m_s * f.relative_speed_m_s;
+  p.aero = f.aero;
   p.gravity_acceleration_m_s2 = gravity(p.position_m);
-  if (v > 0.0) {
-    const double sb = m_constant_aero ? m_constant_sin_bank : std::sin(p.aero.bank_rad);
-    const double cb = m_constant_aero ? m_constant_cos_bank : std::cos(p.aero.bank_rad);
-    p.aero_acceleration_m_s2 =
-        aerodynamic_acceleration(p.position_m, p.relative_velocity_m_s, v,
-                                 p.dynamic_pressure_pa * m_area_over_mass, p.aero, sb, cb);
-    p.parachute_drag_area_m2 = parachute_drag_area(t);
-    if (p.parachute_drag_area_m2 > 0.0) {
-      p.aero_acceleration_m_s2 +=
-          p.relative_velocity_m_s *
-          (-p.dynamic_pressure_pa * p.parachute_drag_area_m2 / (m_s->vehicle.mass_kg * v));
-    }
-  }
-  p.load_g = norm(p.aero_acceleration_m_s2) / m_g0;
+  p.aero_acceleration_m_s2 = f.acceleration_m_s2;
+  p.parachute_drag_area_m2 = f.parachute_drag_area_m2;
+  p.load_g = norm(f.acceleration_m_s2) / m_g0;
   p.load_thesis_g = norm(p.aero_acceleration_m_s2 + p.gravity_acceleration_m_s2) /
                     norm(p.gravity_acceleration_m_s2);
-  p.heat_flux_w_m2 = m_heating_factor * std::sqrt(air.density_kg_m3) * v * v * v;
+  p.heat_flux_w_m2 = f.heat_flux_w_m2;
   return p;
+}
+
+entry_dynamics::peak_quantities entry_dynamics::peaks(double t, const entry_state& y) const {
+  const air_forces f = air_forces_at(t, y, false);
+  return {.load_g = norm(f.acceleration_m_s2) / m_g0, .heat_flux_w_m2 = f.heat_flux_w_m2};
+}
+
+entry_dynamics::peak_quantities entry_dynamics::peaks_from_derivative(
+    const entry_state& y, const entry_state& dydt) const {
+  const vec3 sensed = vec3{dydt[3], dydt[4], dydt[5]} - gravity(vec3{y[0], y[1], y[2]});
+  return {.load_g = norm(sensed) / m_g0, .heat_flux_w_m2 = dydt[6]};
 }
 
 // The right-hand side computes only what the motion needs (no loads, no Mach unless the
 // aerodynamics are keyed by it); evaluate() gives everything for the outputs.
 void entry_dynamics::operator()(double t, const entry_state& y, entry_state& dydt) const {
-  const vec3 r{y[0], y[1], y[2]};
-  const vec3 v_rel = vec3{y[3], y[4], y[5]} - cross(omega(), r);
-  const double altitude = m_geodetic ? geodetic_altitude(r, m_ellipsoid) : norm(r) - m_radius;
-  // Density alone (atmosphere_model::density) unless the aerodynamics are keyed by Mach.
-  const atmosphere_model& model = *m_s->atmosphere.model;
-  const atmosphere_sample air = !m_constant_aero && m_s->aero.needs_mach()
-                                    ? model.sample(altitude)
-                                    : atmosphere_sample{.density_kg_m3 = model.density(altitude)};
-  const double v = norm(v_rel);
-  vec3 a = gravity(r);
-  double heat_flux = 0.0;
-  if (v > 0.0) {
-    aero_coefficients c = m_s->aero.constant_coefficients();
-    double sb = m_constant_sin_bank, cb = m_constant_cos_bank;
-    if (!m_constant_aero) {
-      const double mach = m_s->aero.needs_mach() ? mach_number(air, v).value_or(0.0) : 0.0;
-      c = m_s->aero.at({.altitude_m = altitude, .mach = mach, .time_s = t});
-      sb = std::sin(c.bank_rad);
-      cb = std::cos(c.bank_rad);
-    }
-    const double qs_m = 0.5 * air.density_kg_m3 * v * v * m_area_over_mass;
-    a += aerodynamic_acceleration(r, v_rel, v, qs_m, c, sb, cb);
-    if (!m_canopies.empty()) {
-      // Canopy drag along the air-relative velocity: q CD_S / m, with q S/m = qs_m / A.
-      const double area = parachute_drag_area(t);
-      a += v_rel * (-qs_m * area / (m_s->vehicle.reference_area_m2 * v));
-    }
-    heat_flux = m_heating_factor * std::sqrt(air.density_kg_m3) * v * v * v;
-  }
+  const air_forces f = air_forces_at(t, y, false);
+  const vec3 a = gravity(vec3{y[0], y[1], y[2]}) + f.acceleration_m_s2;
   dydt[0] = y[3];
   dydt[1] = y[4];
   dydt[2] = y[5];
   dydt[3] = a.x;
   dydt[4] = a.y;
   dydt[5] = a.z;
-  dydt[6] = heat_flux;
+  dydt[6] = f.heat_flux_w_m2;
 }
 
 }  // namespace reentry

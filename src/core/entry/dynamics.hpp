@@ -65,6 +65,18 @@ class entry_dynamics {
   void operator()(double t, const entry_state& y, entry_state& dydt) const;
 
   [[nodiscard]] point_values evaluate(double t, const entry_state& y) const;
+  // load_g and heat_flux_w_m2 of evaluate(), the same bits, at about the cost of one right-hand
+  // side: what the engine tracks at every step end and in each peak search.
+  struct peak_quantities {
+    double load_g;
+    double heat_flux_w_m2;
+  };
+  [[nodiscard]] peak_quantities peaks(double t, const entry_state& y) const;
+  // The same from the right-hand side's value dydt at y (which an integrator has at each step
+  // end): the heat flux is dydt's, the load |total acceleration - gravity| / g0, which differs
+  // from peaks()' by rounding only (relative 1e-16 |gravity| / |sensed acceleration|).
+  [[nodiscard]] peak_quantities peaks_from_derivative(const entry_state& y,
+                                                      const entry_state& dydt) const;
   [[nodiscard]] double altitude(const entry_state& y) const;
   [[nodiscard]] vec3 omega() const { return {0.0, 0.0, m_rotation_rate}; }
   [[nodiscard]] double radius() const { return m_radius; }
@@ -81,6 +93,19 @@ class entry_dynamics {
   [[nodiscard]] double parachute_drag_area(double t) const;
 
  private:
+  // What the air does at a point: lift, drag and canopy drag, and the heating.
+  struct air_forces {
+    double altitude_m;
+    vec3 relative_velocity_m_s;
+    double relative_speed_m_s;
+    atmosphere_sample air;  // the density only, unless `full` or the aerodynamics need Mach
+    aero_coefficients aero;
+    double parachute_drag_area_m2 = 0.0;
+    vec3 acceleration_m_s2;  // non-gravitational: what an accelerometer senses
+    double heat_flux_w_m2 = 0.0;
+  };
+  // full: the whole atmosphere sample (temperature, speed of sound) for the outputs.
+  air_forces air_forces_at(double t, const entry_state& y, bool full) const;
   vec3 gravity(const vec3& r) const;
   // The aerodynamic acceleration (lift and drag) for air-relative velocity v_rel at position r,
   // given the dynamic pressure times area over mass and the coefficients.

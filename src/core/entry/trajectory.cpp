@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <string>
 
@@ -89,8 +90,8 @@ class engine {
   void record(const std::string& name, double t, const entry_state& y);
   void emit_regular_samples(double t_from, double t_to, const rk& stepper);
   void track_peaks(rk& previous, rk& current, double t_end, const entry_state& y_end);
-  void record_peak(const char* name, bool load, double a, double b, rk& previous, rk& current,
-                   bool previous_valid);
+  void record_peak(const char* name, bool load, double a, double b, double middle, rk& previous,
+                   rk& current, bool previous_valid);
   void finish(outcome o, const std::string& cause, double t, const entry_state& y);
   bool coast_to_next_entry(double& t, entry_state& y);
   double step_limit(const rk& stepper, double t_max) const;
@@ -312,7 +313,10 @@ void engine::emit_regular_samples(double t_from, double t_to, const rk& stepper)
 // Peaks are bracketed by three step ends whose middle value is the largest; the maximum is then
 // found by golden-section search on the dense output of the two steps between them.
 void engine::track_peaks(rk& previous, rk& current, double t_end, const entry_state& y_end) {
-  const point_values p = m_dyn.evaluate(t_end, y_end);
+  // At a step end the integrator holds the right-hand side there already.
+  const auto p = t_end == current.t() && y_end == current.y()
+                     ? m_dyn.peaks_from_derivative(y_end, current.dydt())
+                     : m_dyn.peaks(t_end, y_end);
   peak_window& w = m_window;
   if (w.count == 3) {
     for (int k = 0; k < 2; ++k) {
@@ -335,16 +339,16 @@ void engine::track_peaks(rk& previous, rk& current, double t_end, const entry_st
   };
   if (w.load[1] > w.load[0] && w.load[1] >= w.load[2] &&
       worth(w.load[1], k_load_floor_g, m_res.max_load.load_g)) {
-    record_peak("load_peak", true, a, w.t[2], previous, current, previous_valid);
+    record_peak("load_peak", true, a, w.t[2], w.load[1], previous, current, previous_valid);
   }
   if (w.heat[1] > w.heat[0] && w.heat[1] >= w.heat[2] &&
       worth(w.heat[1], k_heat_flux_floor_w_m2, m_res.max_heat_flux.heat_flux_w_m2)) {
-    record_peak("heat_flux_peak", false, a, w.t[2], previous, current, previous_valid);
+    record_peak("heat_flux_peak", false, a, w.t[2], w.heat[1], previous, current, previous_valid);
   }
 }
 
-void engine::record_peak(const char* name, bool load, double a, double b, rk& previous, rk& current,
-                         bool previous_valid) {
+void engine::record_peak(const char* name, bool load, double a, double b, double middle,
+                         rk& previous, rk& current, bool previous_valid) {
   if (previous_valid && !previous.prepare_dense(m_dyn))
     previous_valid = false;
   if (!current.prepare_dense(m_dyn))
@@ -356,12 +360,22 @@ void engine::record_peak(const char* name, bool load, double a, double b, rk& pr
     return current.dense(std::min(t, current.t()));
   };
   const auto f = [&](double t) {
-    const point_values p = m_dyn.evaluate(t, state_at(t));
+    const auto p = m_dyn.peaks(t, state_at(t));
     return load ? p.load_g : p.heat_flux_w_m2;
   };
   // 1e-7 of the time: a flat maximum's value is then exact to ~1e-12 relative.
+  const double tolerance = 1e-7 * std::max(1.0, b);
+  // A drop at the bracket's end (a step ends on an atmosphere breakpoint where the density jumps
+  // down, as at the thesis model's layer bases): the value just before it exceeds the middle's
+  // although the value at it does not. The maximum is then that value, where a search would
+  // converge after some 25 evaluations; a smooth maximum between would need a minimum after it
+  // within the same two steps, which the bracketing by step ends cannot resolve either.
+  const double just_before_end = b - tolerance;
+  const double v_before_end = just_before_end > a ? f(just_before_end) : -1.0;
   const auto [t_peak, v_peak] =
-      ode::locate_maximum(f, std::max(a, previous_valid ? a : t0), b, 1e-7 * std::max(1.0, b));
+      v_before_end > middle
+          ? std::pair{just_before_end, v_before_end}
+          : ode::locate_maximum(f, std::max(a, previous_valid ? a : t0), b, tolerance);
   const entry_state y_peak = state_at(t_peak);
   // Floors keep the wiggles of a near-vacuum out of the event list, and a peak sitting on an
   // atmosphere breakpoint is the model's own step (the thesis's layers jump down by up to 0.55%
@@ -418,27 +432,64 @@ bool engine::coast_to_next_entry(double& t, entry_state& y) {
   return true;
 }
 
+// The first time dt > 0 at which z + rate dt + accel dt^2 / 2 reaches z + dz; infinite when that
+// quadratic never does.
+double predicted_crossing_time(double dz, double rate, double accel) {
+  constexpr double never = std::numeric_limits<double>::infinity();
+  const double a = 0.5 * accel, b = rate, c = -dz;
+  if (a == 0.0)
+    return b != 0.0 && -c / b > 0.0 ? -c / b : never;
+  const double disc = b * b - 4.0 * a * c;
+  if (disc < 0.0)
+    return never;
+  // The roots without cancellation (Numerical Recipes, 3rd ed., eq. 5.6.4).
+  const double q = -0.5 * (b + std::copysign(std::sqrt(disc), b));
+  double best = never;
+  for (const double root : {q / a, q != 0.0 ? c / q : never}) {
+    if (root > 0.0 && root < best)
+      best = root;
+  }
+  return best;
+}
+
 // Where the next step should end at the latest. A step that straddles a kink or a jump (a layer
-// base, a table row) is rejected a few times before one is accepted; aiming the step just past
-// the predicted crossing (from the current climb rate, for altitudes; exactly, for times) lets
-// the first try succeed, and the crossing is then located and the integrator restarted there.
+// base, a table row) is rejected, often several times, before one is accepted: its error
+// estimate measures the jump. So a step that would reach a breakpoint is aimed 0.5% short of the
+// predicted crossing (predicted from the altitude's rate and second derivative now; exactly, for
+// times), and the next, a sliver, just past it: both are accepted at the first try, the crossing
+// is located on the sliver's dense output and the integrator restarted there. Other events need
+// no care (the solution is smooth through them): the step is aimed just past them.
 double engine::step_limit(const rk& stepper, double t_max) const {
   const double t = stepper.t();
   const entry_state& y = stepper.y();
+  const entry_state& dydt = stepper.dydt();
   const double proposed = stepper.next_step_size();
   const double r = std::sqrt(y[0] * y[0] + y[1] * y[1] + y[2] * y[2]);
   const double climb = (y[0] * y[3] + y[1] * y[4] + y[2] * y[5]) / r;
+  const double v2 = y[3] * y[3] + y[4] * y[4] + y[5] * y[5];
+  const double r_dot_a = y[0] * dydt[3] + y[1] * dydt[4] + y[2] * dydt[5];
+  const double climb_rate = (v2 + r_dot_a - climb * climb) / r;  // d2|r|/dt2
   const double altitude = m_dyn.altitude(y);
+  constexpr double approach_short = 0.005;  // of the predicted time to a breakpoint
+  constexpr double sliver = 0.01;           // of the step size: close enough to step across
   double limit = t_max;
   for (const auto& e : m_events) {
     double dt = 0.0;
-    if (e.quantity == event_quantity::altitude && climb != 0.0) {
-      dt = (e.level - altitude) / climb;
+    if (e.quantity == event_quantity::altitude) {
+      // Out of reach within the proposed step by the quadratic's own bound: no root to solve for.
+      const double dz = e.level - altitude;
+      if (std::abs(dz) > proposed * (std::abs(climb) + 0.5 * std::abs(climb_rate) * proposed))
+        continue;
+      dt = predicted_crossing_time(dz, climb, climb_rate);
     } else if (e.quantity == event_quantity::time) {
       dt = e.level - t;
     }
-    if (dt > 0.0 && dt < proposed)
-      limit = std::min(limit, t + dt * (1.0 + 1e-6) + 1e-9);
+    if (!(dt > 0.0 && dt < proposed))
+      continue;
+    const bool approach = e.role == event_role::breakpoint &&
+                          e.quantity == event_quantity::altitude && dt > sliver * proposed;
+    limit =
+        std::min(limit, approach ? t + (1.0 - approach_short) * dt : t + dt * (1.0 + 1e-6) + 1e-9);
   }
   return limit;
 }
@@ -511,7 +562,7 @@ void engine::track_opening_loads(double t_from, double t_to, rk& stepper) {
     const double hi = std::min(t_to, c.deploy_time_s + c.inflation_time_s);
     if (!(hi > lo) || !stepper.prepare_dense(m_dyn))
       continue;
-    const auto load = [&](double t) { return m_dyn.evaluate(t, stepper.dense(t)).load_g; };
+    const auto load = [&](double t) { return m_dyn.peaks(t, stepper.dense(t)).load_g; };
     constexpr int n = 8;
     double best_t = lo, best = load(lo);
     for (int i = 1; i <= n; ++i) {
@@ -611,6 +662,12 @@ trajectory_result engine::run() {
   // After a kink or a jump (a breakpoint, the end of a coast) the integrator starts afresh from
   // the located state, keeping its step size.
   const auto restart = [&](double t, const entry_state& y) { stepper.reset(m_dyn, t, y); };
+  // The step that crosses a breakpoint straddles the kink or jump, so its error estimate
+  // measures the jump, not the smooth solution, and the step size it proposes is a sliver (a
+  // 0.55% density jump of the thesis model gave 1e-6 s where 6 s was being taken): after a
+  // breakpoint the step size proposed before that step is taken again. Starting from the sliver
+  // cost about 8 steps per breakpoint to grow back by the controller's factor 10 a step.
+  double proposed_before_step = 0.0;
 
   while (true) {
     count();
@@ -622,6 +679,7 @@ trajectory_result engine::run() {
     }
     if (stepper.t() > stepper.t_previous() && m_window.rising())
       previous = stepper;  // keep the last real step, when a peak search may need it
+    proposed_before_step = stepper.next_step_size();
     const ode::step_status status = stepper.step(m_dyn, step_limit(stepper, t_max));
     if (status != ode::step_status::accepted) {
       const std::string why = status == ode::step_status::non_finite
@@ -698,7 +756,8 @@ trajectory_result engine::run() {
         finish(e.ends_with, "", hit.t, y_hit);
         ended = true;
       } else if (e.role == event_role::breakpoint) {
-        restart(hit.t, y_hit);
+        stepper.reset(m_dyn, hit.t, y_hit,
+                      std::max(stepper.next_step_size(), proposed_before_step));
         restarted = true;
       } else if (hit.new_sign < 0) {
         record("interface_entry", hit.t, y_hit);

@@ -404,14 +404,17 @@ class embedded_rk {
 
   // Restarts at a new state, e.g. after a discontinuity of the right-hand side or a jump of the
   // state: the derivative (the first-same-as-last stage) is evaluated again and the step
-  // controller forgets its history, but the next step starts from the current step size and the
-  // counters go on. Throws input_error like start(), std::logic_error before start().
+  // controller forgets its history, but the counters go on and the next step starts from
+  // step_size, or from the current step size when step_size is 0. Throws input_error like
+  // start() (also for a negative or non-finite step_size), std::logic_error before start().
   template <class F>
-  void reset(F&& f, double t, const state& y) {
+  void reset(F&& f, double t, const state& y, double step_size = 0.0) {
     if (!m_started)
       throw std::logic_error("embedded_rk::reset called before start");
-    check_start(t, y, 0.0);
+    check_start(t, y, step_size);
     restart(f, t, y);
+    if (step_size > 0.0)
+      m_h = step_size;
   }
 
   // Takes one accepted step towards t_limit, never beyond it: a step that would reach or pass it
