@@ -32,13 +32,13 @@ std::size_t run_inline(std::size_t count,
   return k;
 }
 
-// The consumer is woken once a run of this many results is ready in order (or the run ends),
-// not at each result: on a virtual machine every wake-up is a system call of several
-// microseconds, which is a few percent of a sample.
-constexpr std::size_t wake_batch = 16;
-
 }  // namespace
 
+// The calling thread is one of the `threads` workers and the only consumer: between its own
+// tasks it consumes, in order, whatever the helper threads have finished, and it sleeps only
+// when it has no task left to take and the next result is not ready. So no thread is ever woken
+// per result (on this VM each wake-up is a system call of several microseconds, and a third
+// thread beside two workers on two cores took 10-15% of the throughput).
 std::size_t run_ordered(std::size_t count,
                         const std::function<analysis::sample_result(std::size_t)>& compute,
                         const std::function<void(analysis::sample_result&&)>& consume,
@@ -47,106 +47,127 @@ std::size_t run_ordered(std::size_t count,
   if (threads == 1)
     return run_inline(count, compute, consume, settings.stop);
   const std::size_t window = settings.window > 0 ? settings.window : 64 * std::size_t{threads};
-  const std::size_t batch = std::min(wake_batch, std::max<std::size_t>(1, window / 4));
   std::vector<std::optional<analysis::sample_result>> slots(window);
   std::mutex m;
-  std::condition_variable work_cv;
-  std::condition_variable result_cv;
+  std::condition_variable work_cv;    // helpers waiting for room in the window
+  std::condition_variable result_cv;  // the caller waiting for the next result
   std::size_t next_task = 0;
   std::size_t consumed = 0;
   std::size_t ready = 0;  // results ready in order from `consumed` on
-  unsigned running = threads;
+  unsigned helpers_running = threads - 1;
+  unsigned helpers_waiting = 0;
+  bool caller_waiting = false;
   std::exception_ptr error;
 
-  const auto stopped = [&] {  // with m held
+  // All with m held.
+  const auto stopped = [&] {
     return error != nullptr || (settings.stop != nullptr && settings.stop->load());
   };
-  // With m held: whether the consumer has enough to do to be worth waking. After a stop the
-  // tasks still running deliver one by one, and the consumer sleeps until each arrives.
-  const auto worth_consuming = [&] {
-    return ready >= std::min(batch, count - consumed) || running == 0 || (ready > 0 && stopped());
+  const auto no_task_left = [&] { return stopped() || next_task >= count; };
+  const auto window_full = [&] { return next_task >= consumed + window; };
+  const auto fail = [&](std::exception_ptr e) {
+    if (!error)
+      error = std::move(e);
   };
-  const auto worker = [&] {
-    while (true) {
-      std::size_t k = 0;
-      {
-        std::unique_lock lock(m);
-        // A short timeout so a stop request is seen by an idle worker.
-        while (!(stopped() || next_task >= count || next_task < consumed + window))
-          work_cv.wait_for(lock, std::chrono::milliseconds(50));
-        if (stopped() || next_task >= count)
-          break;
-        k = next_task++;
+  const auto store = [&](std::size_t k, analysis::sample_result&& r) {
+    slots[k % window] = std::move(r);
+    // Only up to the last task started: beyond it the ring wraps onto results held.
+    while (consumed + ready < next_task && slots[(consumed + ready) % window].has_value())
+      ++ready;
+  };
+
+  const auto helper = [&] {
+    std::unique_lock lock(m);
+    while (!no_task_left()) {
+      if (window_full()) {
+        // A short timeout so that a stop request is seen by a waiting helper.
+        ++helpers_waiting;
+        work_cv.wait_for(lock, std::chrono::milliseconds(50));
+        --helpers_waiting;
+        continue;
       }
+      const std::size_t k = next_task++;
+      lock.unlock();
       try {
         analysis::sample_result r = compute(k);
-        bool wake = false;
-        {
-          std::lock_guard lock(m);
-          slots[k % window] = std::move(r);
-          // Only up to the last task started: beyond it the ring wraps onto results held.
-          while (consumed + ready < next_task && slots[(consumed + ready) % window].has_value())
-            ++ready;
-          wake = worth_consuming();
-        }
-        if (wake)
-          result_cv.notify_one();
+        lock.lock();
+        store(k, std::move(r));
       } catch (...) {
-        std::lock_guard lock(m);
-        if (!error)
-          error = std::current_exception();
-        break;
+        lock.lock();
+        fail(std::current_exception());
       }
+      if (caller_waiting)
+        result_cv.notify_one();
     }
-    {
-      std::lock_guard lock(m);
-      --running;
-    }
-    result_cv.notify_all();
-    work_cv.notify_all();
+    --helpers_running;
+    if (caller_waiting)
+      result_cv.notify_one();
   };
 
   std::vector<std::thread> pool;
-  pool.reserve(threads);
-  for (unsigned t = 0; t < threads; ++t)
-    pool.emplace_back(worker);
+  pool.reserve(threads - 1);
+  for (unsigned t = 0; t + 1 < threads; ++t)
+    pool.emplace_back(helper);
 
-  try {
-    std::vector<analysis::sample_result> taken;
-    taken.reserve(batch);
-    while (consumed < count) {
-      {
-        std::unique_lock lock(m);
-        result_cv.wait(lock, worth_consuming);
-        if (ready == 0 && running == 0)
-          break;  // every worker has stopped and this task was never started
-        // Take what is ready; after a stop, whatever started still arrives (running > 0).
-        for (std::size_t i = 0; i < ready; ++i) {
-          auto& slot = slots[(consumed + i) % window];
-          taken.push_back(std::move(*slot));
-          slot.reset();
+  std::vector<analysis::sample_result> taken;
+  std::unique_lock lock(m);
+  while (consumed < count) {
+    if (ready > 0) {
+      for (std::size_t i = 0; i < ready; ++i) {
+        auto& slot = slots[(consumed + i) % window];
+        taken.push_back(std::move(*slot));
+        slot.reset();
+      }
+      lock.unlock();
+      std::size_t done = 0;
+      try {
+        for (analysis::sample_result& r : taken) {
+          consume(std::move(r));
+          ++done;
         }
+      } catch (...) {
+        lock.lock();
+        fail(std::current_exception());
+        consumed += done;
+        ready -= taken.size();  // the rest is dropped: the run stops here
+        taken.clear();
+        break;
       }
-      for (analysis::sample_result& r : taken) {
-        consume(std::move(r));
-        std::lock_guard lock(m);
-        ++consumed;
-        --ready;
-      }
+      lock.lock();
+      consumed += done;
+      ready -= done;
       taken.clear();
-      work_cv.notify_all();
+      if (helpers_waiting > 0)
+        work_cv.notify_all();
+      continue;
     }
-  } catch (...) {
-    std::lock_guard lock(m);
-    if (!error)
-      error = std::current_exception();
+    if (!no_task_left() && !window_full()) {
+      const std::size_t k = next_task++;
+      lock.unlock();
+      try {
+        analysis::sample_result r = compute(k);
+        lock.lock();
+        store(k, std::move(r));
+      } catch (...) {
+        lock.lock();
+        fail(std::current_exception());
+      }
+      continue;
+    }
+    if (helpers_running == 0)
+      break;  // stopped, and every task started has been consumed
+    caller_waiting = true;
+    result_cv.wait(lock, [&] { return ready > 0 || helpers_running == 0; });
+    caller_waiting = false;
   }
+  const std::size_t result = consumed;
+  lock.unlock();
   work_cv.notify_all();
   for (std::thread& t : pool)
     t.join();
   if (error)
     std::rethrow_exception(error);
-  return consumed;
+  return result;
 }
 
 }  // namespace reentry::io

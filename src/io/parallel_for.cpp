@@ -49,10 +49,12 @@ std::size_t parallel_for(std::size_t n, const std::function<void(std::size_t)>& 
   if (threads <= 1) {
     work();
   } else {
+    // The calling thread is one of them (one thread fewer to start and to wait for).
     std::vector<std::thread> pool;
-    pool.reserve(threads);
-    for (std::size_t t = 0; t < threads; ++t)
+    pool.reserve(threads - 1);
+    for (std::size_t t = 0; t + 1 < threads; ++t)
       pool.emplace_back(work);
+    work();
     for (auto& t : pool)
       t.join();
   }
