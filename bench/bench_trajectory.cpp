@@ -5,6 +5,7 @@
 #include <benchmark/benchmark.h>
 
 #include <string>
+#include <vector>
 
 #include "core/entry/dynamics.hpp"
 #include "core/entry/trajectory.hpp"
@@ -13,19 +14,25 @@
 
 namespace {
 
-reentry::scenario freeflyer(const std::string& method, const std::string& atmosphere) {
+// absolute_tolerance: "1e-8" as the relative one (the figures kept since the first
+// measurement), or "" for the scenario's default (1e-6 in each state component's SI unit).
+reentry::scenario freeflyer(const std::string& method, const std::string& atmosphere,
+                            const std::string& absolute_tolerance = "1e-8") {
+  std::vector<reentry::io::override_setting> settings = {
+      {"integrator.method", method},
+      {"integrator.relative_tolerance", "1e-8"},
+      {"atmosphere.model", atmosphere},
+      // Entry to 10,000 ft, the figure (the example goes on under parachutes).
+      {"stop.altitude", "10000 ft"}};
+  if (!absolute_tolerance.empty())
+    settings.push_back({"integrator.absolute_tolerance", absolute_tolerance});
   return reentry::io::read_scenario(
-      std::string(REENTRY_SOURCE_DIR) + "/examples/freeflyer-3deg.toml",
-      {{"integrator.method", method},
-       {"integrator.relative_tolerance", "1e-8"},
-       {"integrator.absolute_tolerance", "1e-8"},
-       {"atmosphere.model", atmosphere},
-       // Entry to 10,000 ft, the figure (the example goes on under parachutes).
-       {"stop.altitude", "10000 ft"}});
+      std::string(REENTRY_SOURCE_DIR) + "/examples/freeflyer-3deg.toml", settings);
 }
 
-void trajectory(benchmark::State& state, const std::string& method, const std::string& model) {
-  const auto s = freeflyer(method, model);
+void trajectory(benchmark::State& state, const std::string& method, const std::string& model,
+                const std::string& absolute_tolerance = "1e-8") {
+  const auto s = freeflyer(method, model, absolute_tolerance);
   reentry::trajectory_result r;
   for (auto _ : state) {
     r = reentry::run_trajectory(s, {.record_samples = false});
@@ -72,6 +79,11 @@ BENCHMARK_CAPTURE(trajectory, dop853_us1976, "dop853", "us1976")->Unit(benchmark
 BENCHMARK_CAPTURE(trajectory, dopri5_exponential, "dopri5", "exponential")
     ->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(trajectory, dop853_exponential, "dop853", "exponential")
+    ->Unit(benchmark::kMicrosecond);
+// The example as a user runs it with only `--set integrator.relative_tolerance=1e-8`.
+BENCHMARK_CAPTURE(trajectory, dopri5_thesis_default_atol, "dopri5", "thesis", "")
+    ->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(trajectory, dop853_us1976_default_atol, "dop853", "us1976", "")
     ->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(right_hand_side, thesis, "thesis");
 BENCHMARK_CAPTURE(right_hand_side, us1976, "us1976");

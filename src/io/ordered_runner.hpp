@@ -19,11 +19,11 @@ struct ordered_run_settings {
 };
 
 // compute(k) for k = 0, 1, ..., count - 1; consume(result) in increasing k, on the calling thread
-// (so MPI calls may be made from consume). With one thread both run on the caller, alternately,
-// with no pool. When *stop turns true,
-// tasks already started finish and are consumed, no new one starts: what is consumed is always
-// the prefix 0..n-1 of every task started, and n is returned. An exception thrown by compute or
-// consume stops the run and is rethrown here after every thread has joined.
+// (so MPI calls may be made from consume), which also computes: `threads` counts it (threads - 1
+// helpers are started; with one thread, none). When *stop turns true, tasks already started
+// finish and are consumed, no new one starts: what is consumed is always the prefix 0..n-1 of
+// every task started, and n is returned. An exception thrown by compute or consume stops the run
+// and is rethrown here after every thread has joined.
 std::size_t run_ordered(std::size_t count,
                         const std::function<analysis::sample_result(std::size_t)>& compute,
                         const std::function<void(analysis::sample_result&&)>& consume,

@@ -76,8 +76,11 @@ detail::thesis_prepared_layer prepare(const thesis_density_layer& layer) {
 double prepared_density_slug_ft3(const detail::thesis_prepared_layer& l, double z2) {
   const double a2 = 1.0 + z2 / thesis_program::earth_radius_ft;
   const double t2 = l.p_degR + l.q_degR_per_ft * z2;
+  // An isothermal row (q = 0; 3 of DEN.DAT's 10) needs no logarithm: its term is 0 either way.
   const double log_term =
-      l.q_degR_per_ft * std::log((l.a1 / a2) * (l.a1 / a2) * (t2 / l.t1) * (t2 / l.t1));
+      l.q_degR_per_ft == 0.0
+          ? 0.0
+          : l.q_degR_per_ft * std::log((l.a1 / a2) * (l.a1 / a2) * (t2 / l.t1) * (t2 / l.t1));
   const double linear_term = (l.base_altitude_ft - z2) * l.gradient / (l.re_a1 * a2);
   return l.base_density_slug_ft3 * (l.t1 / t2) * std::exp(-l.k * (log_term + linear_term) * l.a3);
 }
