@@ -1,6 +1,5 @@
 #include "core/atmosphere/thesis_atmosphere.hpp"
 
-#include <algorithm>
 #include <array>
 #include <cmath>
 #include <string>
@@ -176,11 +175,13 @@ double thesis_atmosphere::density_slug_ft3(double z_ft,
     return curve_fit_slug_ft3(z_ft);
   // DEN's search (layer_for): the first row, in file order, whose base is at or below z; else the
   // last row, continued downward.
-  // The rows descend strictly (validate_den_table), so that row is the partition point of
-  // "base above z", found by bisection.
-  const auto it = std::partition_point(m_layers.begin(), m_layers.end(),
-                                       [z_ft](const auto& l) { return l.base_altitude_ft > z_ft; });
-  layer = it != m_layers.end() ? &*it : &m_layers.back();
+  layer = &m_layers.back();
+  for (const auto& l : m_layers) {
+    if (l.base_altitude_ft <= z_ft) {
+      layer = &l;
+      break;
+    }
+  }
   return prepared_density_slug_ft3(*layer, z_ft);
 }
 
