@@ -110,7 +110,7 @@ std::optional<double> mach_number(const atmosphere_sample& air, double speed_m_s
 // One computation of the air's forces for the right-hand side, evaluate() and peaks(), so that
 // the load and heat flux the engine tracks are the bits of those it reports.
 [[gnu::always_inline]] inline entry_dynamics::air_forces entry_dynamics::air_forces_at(
-    double t, const entry_state& y, bool full) const {
+    double t, const entry_state& y, bool full, vec3* gravity_out) const {
   air_forces f;  // (not f{}: zeroing the members set below anyway showed in the profile)
   const vec3 r{y[0], y[1], y[2]};
   f.relative_velocity_m_s = vec3{y[3], y[4], y[5]} - cross(omega(), r);
@@ -118,21 +118,28 @@ std::optional<double> mach_number(const atmosphere_sample& air, double speed_m_s
   // Density alone (atmosphere_model::density, the same bits as sample()'s) unless more is needed.
   const atmosphere_model& model = *m_s->atmosphere.model;
   const bool needs_mach = !m_constant_aero && m_s->aero.needs_mach();
-  f.air = full || needs_mach ? model.sample(f.altitude_m)
-                             : atmosphere_sample{.density_kg_m3 = model.density(f.altitude_m)};
+  // Built in place, and copied into f only for `full` (assigning its optionals into f at every
+  // call added a quarter to the exponential model's right-hand side).
+  const atmosphere_sample air =
+      full || needs_mach ? model.sample(f.altitude_m)
+                         : atmosphere_sample{.density_kg_m3 = model.density(f.altitude_m)};
+  if (full)
+    f.air = air;
   const double v = norm(f.relative_velocity_m_s);
   f.relative_speed_m_s = v;
+  if (gravity_out != nullptr)  // (the order of the right-hand side before this routine)
+    *gravity_out = gravity(r);
   f.aero = m_s->aero.constant_coefficients();
   double sb = m_constant_sin_bank, cb = m_constant_cos_bank;
   if (!m_constant_aero) {
     // (Mach only where the table is keyed by it, so the coefficients do not depend on `full`.)
-    const double mach = needs_mach ? mach_number(f.air, v).value_or(0.0) : 0.0;
+    const double mach = needs_mach ? mach_number(air, v).value_or(0.0) : 0.0;
     f.aero = m_s->aero.at({.altitude_m = f.altitude_m, .mach = mach, .time_s = t});
     sb = std::sin(f.aero.bank_rad);
     cb = std::cos(f.aero.bank_rad);
   }
   if (v > 0.0) {
-    const double qs_m = 0.5 * f.air.density_kg_m3 * v * v * m_area_over_mass;
+    const double qs_m = 0.5 * air.density_kg_m3 * v * v * m_area_over_mass;
     f.acceleration_m_s2 =
         aerodynamic_acceleration(r, f.relative_velocity_m_s, v, qs_m, f.aero, sb, cb);
     if (!m_canopies.empty()) {
@@ -141,13 +148,14 @@ std::optional<double> mach_number(const atmosphere_sample& air, double speed_m_s
       f.acceleration_m_s2 += f.relative_velocity_m_s * (-qs_m * f.parachute_drag_area_m2 /
                                                         (m_s->vehicle.reference_area_m2 * v));
     }
-    f.heat_flux_w_m2 = m_heating_factor * std::sqrt(f.air.density_kg_m3) * v * v * v;
+    f.heat_flux_w_m2 = m_heating_factor * std::sqrt(air.density_kg_m3) * v * v * v;
   }
   return f;
 }
 
 point_values entry_dynamics::evaluate(double t, const entry_state& y) const {
-  const air_forces f = air_forces_at(t, y, true);
+  vec3 g;
+  const air_forces f = air_forces_at(t, y, true, &g);
   point_values p{};
   p.position_m = {y[0], y[1], y[2]};
   p.velocity_m_s = {y[3], y[4], y[5]};
@@ -160,7 +168,7 @@ point_values entry_dynamics::evaluate(double t, const entry_state& y) const {
   p.mach = mach_number(f.air, f.relative_speed_m_s);
   p.dynamic_pressure_pa = 0.5 * f.air.density_kg_m3 * f.relative_speed_m_s * f.relative_speed_m_s;
   p.aero = f.aero;
-  p.gravity_acceleration_m_s2 = gravity(p.position_m);
+  p.gravity_acceleration_m_s2 = g;
   p.aero_acceleration_m_s2 = f.acceleration_m_s2;
   p.parachute_drag_area_m2 = f.parachute_drag_area_m2;
   p.load_g = norm(f.acceleration_m_s2) / m_g0;
@@ -171,7 +179,7 @@ point_values entry_dynamics::evaluate(double t, const entry_state& y) const {
 }
 
 entry_dynamics::peak_quantities entry_dynamics::peaks(double t, const entry_state& y) const {
-  const air_forces f = air_forces_at(t, y, false);
+  const air_forces f = air_forces_at(t, y, false, nullptr);
   return {.load_g = norm(f.acceleration_m_s2) / m_g0, .heat_flux_w_m2 = f.heat_flux_w_m2};
 }
 
@@ -184,8 +192,9 @@ entry_dynamics::peak_quantities entry_dynamics::peaks_from_derivative(
 // The right-hand side computes only what the motion needs (no loads, no Mach unless the
 // aerodynamics are keyed by it); evaluate() gives everything for the outputs.
 void entry_dynamics::operator()(double t, const entry_state& y, entry_state& dydt) const {
-  const air_forces f = air_forces_at(t, y, false);
-  const vec3 a = gravity(vec3{y[0], y[1], y[2]}) + f.acceleration_m_s2;
+  vec3 g;
+  const air_forces f = air_forces_at(t, y, false, &g);
+  const vec3 a = g + f.acceleration_m_s2;
   dydt[0] = y[3];
   dydt[1] = y[4];
   dydt[2] = y[5];

@@ -98,14 +98,16 @@ class entry_dynamics {
     double altitude_m;
     vec3 relative_velocity_m_s;
     double relative_speed_m_s;
-    atmosphere_sample air;  // the density only, unless `full` or the aerodynamics need Mach
+    atmosphere_sample air;  // set only when `full`
     aero_coefficients aero;
     double parachute_drag_area_m2 = 0.0;
     vec3 acceleration_m_s2;  // non-gravitational: what an accelerometer senses
     double heat_flux_w_m2 = 0.0;
   };
-  // full: the whole atmosphere sample (temperature, speed of sound) for the outputs.
-  air_forces air_forces_at(double t, const entry_state& y, bool full) const;
+  // full: the whole atmosphere sample (temperature, speed of sound) for the outputs. gravity_out,
+  // if not null, receives the gravitational acceleration (the right-hand side and evaluate() need
+  // it, peaks() does not).
+  air_forces air_forces_at(double t, const entry_state& y, bool full, vec3* gravity_out) const;
   vec3 gravity(const vec3& r) const;
   // The aerodynamic acceleration (lift and drag) for air-relative velocity v_rel at position r,
   // given the dynamic pressure times area over mass and the coefficients.
