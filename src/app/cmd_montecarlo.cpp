@@ -153,7 +153,8 @@ int run_montecarlo(const montecarlo_cli& o) {
       .processes = mpi.size()};
   // The samples' values for the summary go to a file, not memory (docs/performance.md).
   analysis::summary_accumulator summary(
-      limits, std::make_unique<io::spill_value_store>(analysis::summary_quantity_count));
+      limits, std::make_unique<io::spill_value_store>(analysis::summary_quantity_count,
+                                                      mpi.rank() == 0 ? o.samples : 0));
   std::optional<io::streamed_file> csv;
   if (mpi.rank() == 0 && !o.out.empty()) {
     csv.emplace(o.out);

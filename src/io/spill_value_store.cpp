@@ -47,9 +47,12 @@ std::FILE* anonymous_file() {
 
 }  // namespace
 
-spill_value_store::spill_value_store(std::size_t width, std::size_t buffer_rows)
+spill_value_store::spill_value_store(std::size_t width, std::size_t expected_rows,
+                                     std::size_t buffer_rows)
     : value_store(width), m_buffer_rows(std::max<std::size_t>(1, buffer_rows)) {
   m_buffer.reserve(m_buffer_rows * width);
+  if (expected_rows > m_buffer_rows)
+    m_file = anonymous_file();
 }
 
 spill_value_store::~spill_value_store() {

@@ -13,9 +13,11 @@ namespace reentry::io {
 
 class spill_value_store final : public analysis::value_store {
  public:
-  // Throws input_error naming the directory when no temporary file can be made there (only
-  // once the buffer first fills: a small run never touches the disk).
-  explicit spill_value_store(std::size_t width, std::size_t buffer_rows = 4096);
+  // Throws input_error naming the directory when no temporary file can be made there: here,
+  // when more rows than the buffer holds are expected (so a long run fails before it starts),
+  // else once the buffer first fills. A run within the buffer never touches the disk.
+  explicit spill_value_store(std::size_t width, std::size_t expected_rows = 0,
+                             std::size_t buffer_rows = 4096);
   ~spill_value_store() override;
 
   [[nodiscard]] std::size_t size() const override { return m_spilled_rows + buffered_rows(); }

@@ -41,6 +41,12 @@ grep -q -- "--samples" "$work/err" || fail "no --samples: the message does not n
 grep -q "greater than 0 g" "$work/err" || fail "--max-load 0g: $(cat "$work/err")"
 "$reentry" montecarlo "$scenario" --samples 2 --max-heat-flux "-1 W/m2" >/dev/null 2>&1
 [ $? -eq 2 ] || fail "a negative --max-heat-flux: expected exit 2"
+# The summary's temporary file (io/spill_value_store): a run too long for its buffer fails at
+# once, exit 2, naming the directory, when none can be made.
+TMPDIR="$work/no-such-dir" "$reentry" montecarlo "$scenario" --samples 5000 >/dev/null 2>"$work/err"
+[ $? -eq 2 ] || fail "an unusable TMPDIR: expected exit 2"
+grep -q "no-such-dir: cannot create a temporary file" "$work/err" ||
+  fail "an unusable TMPDIR: $(cat "$work/err")"
 "$reentry" montecarlo "$scenario" --samples 2 --threads 0 >/dev/null 2>"$work/err"
 [ $? -eq 2 ] || fail "--threads 0: expected exit 2"
 grep -q -- "--threads" "$work/err" || fail "--threads 0: the message does not name it"

@@ -115,7 +115,7 @@ TEST(SummaryStore, EmptyStoreGivesZeroCounts) {
 TEST(SummaryStore, SpillStoreKeepsOrderAndBoundedMemory) {
   constexpr std::size_t n = 20011;  // not a multiple of the buffer: a partial buffer at the end
   const auto c = columns(n);
-  reentry::io::spill_value_store spilled(c.size(), 64);
+  reentry::io::spill_value_store spilled(c.size(), 0, 64);
   fill(spilled, c);
   EXPECT_EQ(spilled.size(), n);
   EXPECT_EQ(spilled.spilled_rows(), n / 64 * 64);

@@ -53,8 +53,8 @@ double from_order_key(std::uint64_t k) {
 }
 
 // The search for the value of one rank of one column: after each pass one more 8-bit digit of
-// its key is known (`prefix`, `digits` of them) and `rank` is counted among the values whose key
-// begins with that prefix.
+// its key is known (in `prefix`) and `rank` is counted among the values whose key begins with
+// that prefix.
 struct rank_search {
   std::size_t column = 0;
   std::size_t rank = 0;
