@@ -75,6 +75,20 @@ std::size_t run_ordered(std::size_t count,
     while (consumed + ready < next_task && slots[(consumed + ready) % window].has_value())
       ++ready;
   };
+  // Takes the next task (the caller has checked there is one and room for it), computes it with
+  // m released and stores its result, or the error; m is held again on return.
+  const auto run_next = [&](std::unique_lock<std::mutex>& lock) {
+    const std::size_t k = next_task++;
+    lock.unlock();
+    try {
+      analysis::sample_result r = compute(k);
+      lock.lock();
+      store(k, std::move(r));
+    } catch (...) {
+      lock.lock();
+      fail(std::current_exception());
+    }
+  };
 
   const auto helper = [&] {
     std::unique_lock lock(m);
@@ -86,16 +100,7 @@ std::size_t run_ordered(std::size_t count,
         --helpers_waiting;
         continue;
       }
-      const std::size_t k = next_task++;
-      lock.unlock();
-      try {
-        analysis::sample_result r = compute(k);
-        lock.lock();
-        store(k, std::move(r));
-      } catch (...) {
-        lock.lock();
-        fail(std::current_exception());
-      }
+      run_next(lock);
       if (caller_waiting)
         result_cv.notify_one();
     }
@@ -142,16 +147,7 @@ std::size_t run_ordered(std::size_t count,
       continue;
     }
     if (!no_task_left() && !window_full()) {
-      const std::size_t k = next_task++;
-      lock.unlock();
-      try {
-        analysis::sample_result r = compute(k);
-        lock.lock();
-        store(k, std::move(r));
-      } catch (...) {
-        lock.lock();
-        fail(std::current_exception());
-      }
+      run_next(lock);
       continue;
     }
     if (helpers_running == 0)
