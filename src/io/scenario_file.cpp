@@ -421,6 +421,15 @@ class section {
         *node, dim, example, [&] { return where(key); }, [&] { return where(key, false); });
   }
 
+  // The same, refused unless above 0 ("KEY must be positive").
+  [[nodiscard]] std::optional<double> positive_quantity(std::string_view key, dimension dim,
+                                                        std::string_view example) const {
+    const auto q = quantity(key, dim, example);
+    if (q && *q <= 0.0)
+      fail(key, fmt::format("{} must be positive", key));
+    return q;
+  }
+
   [[nodiscard]] double quantity_or(std::string_view key, dimension dim, std::string_view example,
                                    double fallback) const {
     return quantity(key, dim, example).value_or(fallback);
@@ -704,26 +713,18 @@ void read_planet(const context& c, planet_settings& p) {
   const section t(c, "planet");
   if (const auto name = t.choice("constants", {"wgs84", "thesis"}))
     p.constants = constant_set_named(*name);
-  if (const auto r = t.quantity("radius", dimensions::length, "6378137 m")) {
-    if (*r <= 0.0)
-      t.fail("radius", "radius must be positive");
+  if (const auto r = t.positive_quantity("radius", dimensions::length, "6378137 m"))
     p.constants.radius_m = *r;
-  }
-  if (const auto gm = t.quantity("gravitational_parameter", dimensions::gravitational_parameter,
-                                 "3.986004418e14 m3/s2")) {
-    if (*gm <= 0.0)
-      t.fail("gravitational_parameter", "gravitational_parameter must be positive");
+  if (const auto gm = t.positive_quantity(
+          "gravitational_parameter", dimensions::gravitational_parameter, "3.986004418e14 m3/s2"))
     p.constants.gravitational_parameter_m3_s2 = *gm;
-  }
   if (const auto j2 = t.number("j2", "1.08262982e-3"))
     p.constants.j2 = *j2;
   if (const auto w = t.quantity("rotation_rate", dimensions::angular_rate, "7.292115e-5 rad/s"))
     p.constants.rotation_rate_rad_s = *w;
-  if (const auto g0 = t.quantity("standard_gravity", dimensions::acceleration, "9.80665 m/s2")) {
-    if (*g0 <= 0.0)
-      t.fail("standard_gravity", "standard_gravity must be positive");
+  if (const auto g0 =
+          t.positive_quantity("standard_gravity", dimensions::acceleration, "9.80665 m/s2"))
     p.constants.standard_gravity_m_s2 = *g0;
-  }
   if (const auto g = t.choice(
           "gravity", {to_string(gravity_model::inverse_square), to_string(gravity_model::j2)}))
     p.gravity =
@@ -850,11 +851,8 @@ void read_entry(const context& c, scenario& s) {
               "a velocity with its unit, e.g. \"7.5 km/s\"; without an [orbit] the "
               "entry state is given in full");
   }
-  if (const auto v = t.quantity("velocity", dimensions::velocity, "7.5 km/s")) {
-    if (*v <= 0.0)
-      t.fail("velocity", "velocity must be positive");
+  if (const auto v = t.positive_quantity("velocity", dimensions::velocity, "7.5 km/s"))
     e.velocity_m_s = *v;
-  }
   if (const auto h = t.quantity("heading", dimensions::angle, "90 deg")) {
     if (beyond(*h, 360.0))
       t.fail("heading", "heading must be within [-360, 360] deg (from north, clockwise)");
@@ -937,11 +935,8 @@ void read_vehicle_and_aero(const context& c, scenario& s) {
     if (s.vehicle.reference_area_m2 <= 0.0)
       v.fail("reference_area", "reference_area must be positive");
   }
-  if (const auto rn = v.quantity("nose_radius", dimensions::length, "1 m")) {
-    if (*rn <= 0.0)
-      v.fail("nose_radius", "nose_radius must be positive");
+  if (const auto rn = v.positive_quantity("nose_radius", dimensions::length, "1 m"))
     s.vehicle.nose_radius_m = *rn;
-  }
 
   if (table) {
     for (std::string_view key :
@@ -1020,16 +1015,11 @@ void read_atmosphere(const context& c, scenario& s) {
   belongs("surface_density", "exponential");
   belongs("scale_height", "exponential");
   belongs("file", "table");
-  if (const auto rho = t.quantity("surface_density", dimensions::density, "0.0034011 slug/ft3")) {
-    if (*rho <= 0.0)
-      t.fail("surface_density", "surface_density must be positive");
+  if (const auto rho =
+          t.positive_quantity("surface_density", dimensions::density, "0.0034011 slug/ft3"))
     o.surface_density_kg_m3 = *rho;
-  }
-  if (const auto h = t.quantity("scale_height", dimensions::length, "21981.6 ft")) {
-    if (*h <= 0.0)
-      t.fail("scale_height", "scale_height must be positive");
+  if (const auto h = t.positive_quantity("scale_height", dimensions::length, "21981.6 ft"))
     o.scale_height_m = *h;
-  }
   if (o.model == "table") {
     t.require("file", "the table model's CSV, e.g. \"atmosphere.csv\" (docs/atmosphere-table.md)");
     o.table_file = resolve_path(c, *t.text("file", "atmosphere.csv"));
@@ -1105,11 +1095,8 @@ void read_integrator(const context& c, integrator_settings& g) {
                                    "and the method is \"{}\"",
                                    to_string(g.method)));
   }
-  if (const auto dz = t.quantity("interval", dimensions::length, "500 ft")) {
-    if (*dz <= 0.0)
-      t.fail("interval", "interval must be positive");
+  if (const auto dz = t.positive_quantity("interval", dimensions::length, "500 ft"))
     g.interval_m = *dz;
-  }
   if (const auto n = t.integer("max_steps", "1000000")) {
     if (*n <= 0)
       t.fail("max_steps", "max_steps must be positive");
@@ -1120,11 +1107,8 @@ void read_integrator(const context& c, integrator_settings& g) {
 void read_stop(const context& c, stop_settings& stop) {
   const section t(c, "stop");
   stop.altitude_m = t.quantity_or("altitude", dimensions::length, "10000 ft", stop.altitude_m);
-  if (const auto time = t.quantity("time", dimensions::time, "24 h")) {
-    if (*time <= 0.0)
-      t.fail("time", "time must be positive");
+  if (const auto time = t.positive_quantity("time", dimensions::time, "24 h"))
     stop.time_s = *time;
-  }
 }
 
 void read_events(const context& c, event_settings& e) {
@@ -1150,11 +1134,8 @@ void read_events(const context& c, event_settings& e) {
 
 void read_output(const context& c, output_settings& o) {
   const section t(c, "output");
-  if (const auto step = t.quantity("step", dimensions::time, "1 s")) {
-    if (*step <= 0.0)
-      t.fail("step", "step must be positive");
+  if (const auto step = t.positive_quantity("step", dimensions::time, "1 s"))
     o.step_s = *step;
-  }
 }
 
 void read_parachute(const section& t, std::size_t index, parachute_settings& p) {
@@ -1275,11 +1256,8 @@ void read_parachutes(const context& c, scenario& s) {
 void read_landing(const context& c, landing_settings& l) {
   const section t(c, "landing");
   l.elevation_m = t.quantity_or("elevation", dimensions::length, "1300 m", l.elevation_m);
-  if (const auto d = t.quantity("stopping_distance", dimensions::length, "0.3 m")) {
-    if (*d <= 0.0)
-      t.fail("stopping_distance", "stopping_distance must be positive");
+  if (const auto d = t.positive_quantity("stopping_distance", dimensions::length, "0.3 m"))
     l.stopping_distance_m = *d;
-  }
 }
 
 void read_requirements(const context& c, requirement_settings& r) {
