@@ -683,10 +683,24 @@ TEST(OdeEvents, BrentFindsRootsOnBothSidesAndRefusesNonBrackets) {
   EXPECT_CONTAINS(error_of([&] { (void)locate_root(g, 0.0, 1.0, 3.0, -1.0, 0.0); }), "tolerance");
 }
 
-TEST(OdeEvents, GoldenSectionFindsTheMaximumOfASine) {
-  const auto [t, v] = locate_maximum([](double s) { return std::sin(s); }, 0.0, 3.0, 1e-10);
+TEST(OdeEvents, BrentFindsTheMaximumOfASine) {
+  int calls = 0;
+  const auto sine = [&](double s) { return ++calls, std::sin(s); };
+  const auto [t, v] = locate_maximum(sine, 0.0, 3.0, 1e-10);
   EXPECT_NEAR(t, pi / 2.0, 1e-7);  // a smooth maximum: time to ~sqrt(eps)
   EXPECT_NEAR(v, 1.0, 1e-15);
+  // Parabolic steps converge superlinearly on a smooth maximum ([Br73] 5.4): 9 evaluations
+  // measured, where golden sections alone need 1 + log(3 / 1e-10) / log(1.618) = 51.
+  EXPECT_LE(calls, 12);
+  // A kinked maximum (no parabola fits): golden sections still close in, to the tolerance.
+  const auto kink = [](double s) { return 1.0 - std::abs(s - 1.3); };
+  const auto [t_kink, v_kink] = locate_maximum(kink, 0.0, 3.0, 1e-9);
+  EXPECT_NEAR(t_kink, 1.3, 1e-8);
+  EXPECT_NEAR(v_kink, 1.0, 1e-8);
+  // Rising to an end: the result tends to that end (within the tolerance and sqrt(eps) of it).
+  const auto [t_end, v_end] = locate_maximum([](double s) { return s; }, 0.0, 2.0, 1e-9);
+  EXPECT_NEAR(t_end, 2.0, 1e-7);
+  EXPECT_NEAR(v_end, 2.0, 1e-7);
   // On the dense output of x'' = -x, x = sin t: the step holding the maximum.
   for (rk_method m : {rk_method::dopri5, rk_method::dop853}) {
     embedded_rk<2> rk(m, {.relative = 1e-11, .absolute = 1e-11});
