@@ -53,7 +53,8 @@ TEST(TrajectoryThesisCases, RunToTheLowestAltitudeWithoutFailure) {
 // rejection. The yardstick is the same run in the smooth US 1976 model (no jumps, a
 // similar profile): 193 steps and 1 rejection with DOPRI5 at rtol = atol = 1e-8. Before the
 // step size was restored after a crossing and the approach aimed short, the thesis run took
-// 263 steps with 17 rejections (commit 0830eb6); now 214 with 6.
+// 263 steps with 17 rejections (commit 0830eb6); 214 with 6 with the approach 0.5% short (commit
+// b886d4c), 194 with 3 at 0.03%.
 TEST(TrajectoryThesisCases, LayerBasesCostAFewStepsEach) {
   const std::vector<io::override_setting> tight = {{"integrator.relative_tolerance", "1e-8"},
                                                    {"integrator.absolute_tolerance", "1e-8"}};

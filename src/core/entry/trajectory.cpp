@@ -94,7 +94,11 @@ class engine {
                    rk& current, bool previous_valid);
   void finish(outcome o, const std::string& cause, double t, const entry_state& y);
   bool coast_to_next_entry(double& t, entry_state& y);
-  double step_limit(const rk& stepper, double t_max) const;
+  struct step_plan {
+    double t_limit;  // where the next step ends at the latest
+    bool approach;   // that end is aimed just short of a breakpoint
+  };
+  step_plan step_limit(const rk& stepper, double t_max) const;
   bool deploy_due(const event_spec& e) const;
   void deploy(std::size_t canopy, double t, const entry_state& y);
   void track_opening_loads(double t_from, double t_to, rk& stepper);
@@ -311,7 +315,7 @@ void engine::emit_regular_samples(double t_from, double t_to, const rk& stepper)
 }
 
 // Peaks are bracketed by three step ends whose middle value is the largest; the maximum is then
-// found by golden-section search on the dense output of the two steps between them.
+// found by Brent's search (ode::locate_maximum) on the dense output of the two steps between them.
 void engine::track_peaks(rk& previous, rk& current, double t_end, const entry_state& y_end) {
   // At a step end the integrator holds the right-hand side there already.
   const auto p = t_end == current.t() && y_end == current.y()
@@ -454,12 +458,12 @@ double predicted_crossing_time(double dz, double rate, double accel) {
 
 // Where the next step should end at the latest. A step that straddles a kink or a jump (a layer
 // base, a table row) is rejected, often several times, before one is accepted: its error
-// estimate measures the jump. So a step that would reach a breakpoint is aimed 0.5% short of the
+// estimate measures the jump. So a step that would reach a breakpoint is aimed 0.03% short of the
 // predicted crossing (predicted from the altitude's rate and second derivative now; exactly, for
 // times), and the next, a sliver, just past it: both are accepted at the first try, the crossing
 // is located on the sliver's dense output and the integrator restarted there. Other events need
 // no care (the solution is smooth through them): the step is aimed just past them.
-double engine::step_limit(const rk& stepper, double t_max) const {
+engine::step_plan engine::step_limit(const rk& stepper, double t_max) const {
   const double t = stepper.t();
   const entry_state& y = stepper.y();
   const entry_state& dydt = stepper.dydt();
@@ -470,9 +474,16 @@ double engine::step_limit(const rk& stepper, double t_max) const {
   const double r_dot_a = y[0] * dydt[3] + y[1] * dydt[4] + y[2] * dydt[5];
   const double climb_rate = (v2 + r_dot_a - climb * climb) / r;  // d2|r|/dt2
   const double altitude = m_dyn.altitude(y);
-  constexpr double approach_short = 0.005;  // of the predicted time to a breakpoint
-  constexpr double sliver = 0.01;           // of the step size: close enough to step across
-  double limit = t_max;
+  // Of the predicted time to a breakpoint. The sliver's error estimate is about its length times
+  // the jump in the derivative, so the closer the approach, the surer the sliver is accepted;
+  // the quadratic's prediction errs by up to 3e-3 of a 7 s step low in the thesis Freeflyer,
+  // where an approach that overshoots is rejected once and retried shorter. Measured over
+  // 0.5%, 0.2%, 0.1%, 0.03% and 0.01% (thesis Freeflyer, rtol = atol = 1e-8): 0.03% gave the
+  // fewest evaluations with either method (DOPRI5 1,331 -> 1,199, DOP853 1,510 -> 1,198), the
+  // 0.5% used before had a sliver rejected at 4 of 9 layer bases, each then costing 6 steps.
+  constexpr double approach_short = 3e-4;
+  constexpr double sliver = 0.01;  // of the step size: close enough to step across
+  step_plan plan{t_max, false};
   for (const auto& e : m_events) {
     double dt = 0.0;
     if (e.quantity == event_quantity::altitude) {
@@ -488,10 +499,11 @@ double engine::step_limit(const rk& stepper, double t_max) const {
       continue;
     const bool approach = e.role == event_role::breakpoint &&
                           e.quantity == event_quantity::altitude && dt > sliver * proposed;
-    limit =
-        std::min(limit, approach ? t + (1.0 - approach_short) * dt : t + dt * (1.0 + 1e-6) + 1e-9);
+    const double end = approach ? t + (1.0 - approach_short) * dt : t + dt * (1.0 + 1e-6) + 1e-9;
+    if (end < plan.t_limit)
+      plan = {end, approach};
   }
-  return limit;
+  return plan;
 }
 
 // A canopy opens once, and only after the one before it (a main after its drogue).
@@ -554,7 +566,7 @@ void engine::deploy(std::size_t canopy, double t, const entry_state& y) {
 }
 
 // The opening load: the largest sensed load while a canopy inflates, by sampling the step's dense
-// output over the inflation and refining the best sample by golden-section search.
+// output over the inflation and refining the best sample by Brent's search.
 void engine::track_opening_loads(double t_from, double t_to, rk& stepper) {
   for (std::size_t k = 0; k < m_schedule.size(); ++k) {
     const canopy_schedule& c = m_schedule[k];
@@ -666,8 +678,11 @@ trajectory_result engine::run() {
   // measures the jump, not the smooth solution, and the step size it proposes is a sliver (a
   // 0.55% density jump of the thesis model gave 1e-6 s where 6 s was being taken): after a
   // breakpoint the step size proposed before that step is taken again. Starting from the sliver
-  // cost about 8 steps per breakpoint to grow back by the controller's factor 10 a step.
+  // cost about 8 steps per breakpoint to grow back by the controller's factor 10 a step. When the
+  // sliver was rejected and the breakpoint approached again in shorter steps, the step size
+  // before the first approach is the one to restore: the ones after it are the approach's own.
   double proposed_before_step = 0.0;
+  double proposed_before_approach = 0.0;  // since the last restart
 
   while (true) {
     count();
@@ -680,7 +695,10 @@ trajectory_result engine::run() {
     if (stepper.t() > stepper.t_previous() && m_window.rising())
       previous = stepper;  // keep the last real step, when a peak search may need it
     proposed_before_step = stepper.next_step_size();
-    const ode::step_status status = stepper.step(m_dyn, step_limit(stepper, t_max));
+    const step_plan plan = step_limit(stepper, t_max);
+    if (plan.approach && proposed_before_approach == 0.0)
+      proposed_before_approach = proposed_before_step;
+    const ode::step_status status = stepper.step(m_dyn, plan.t_limit);
     if (status != ode::step_status::accepted) {
       const std::string why = status == ode::step_status::non_finite
                                   ? "the equations of motion gave a non-finite value"
@@ -756,8 +774,9 @@ trajectory_result engine::run() {
         finish(e.ends_with, "", hit.t, y_hit);
         ended = true;
       } else if (e.role == event_role::breakpoint) {
-        stepper.reset(m_dyn, hit.t, y_hit,
-                      std::max(stepper.next_step_size(), proposed_before_step));
+        stepper.reset(
+            m_dyn, hit.t, y_hit,
+            std::max({stepper.next_step_size(), proposed_before_step, proposed_before_approach}));
         restarted = true;
       } else if (hit.new_sign < 0) {
         record("interface_entry", hit.t, y_hit);
@@ -790,8 +809,10 @@ trajectory_result engine::run() {
     }
     if (ended)
       break;
-    if (restarted)
+    if (restarted) {
+      proposed_before_approach = 0.0;
       continue;
+    }
     track_peaks(previous, stepper, t1, y1);
     emit_regular_samples(t0, t1, stepper);
     track_opening_loads(t0, t1, stepper);
