@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <span>
 #include <string>
 
 #include "core/entry/dynamics.hpp"
@@ -84,6 +85,7 @@ class engine {
  private:
   void set_initial_state();
   void build_events();
+  std::span<const std::size_t> altitude_events_in(double low, double high) const;
   double event_value(const event_spec& e, double t, const entry_state& y) const;
   int side_at_start(const event_spec& e) const;
   trajectory_sample sample(double t, const entry_state& y);
@@ -110,6 +112,12 @@ class engine {
   trajectory_result m_res;
   entry_state m_y0{};
   std::vector<event_spec> m_events;
+  // The altitude events (all made by build_events) by ascending level, with their levels, and
+  // the others (made there or later): a step can reach only the altitude events near it, found
+  // by bisection instead of looking at each of the ~15 events at each step.
+  std::vector<std::size_t> m_altitude_events;
+  std::vector<double> m_altitude_levels;
+  std::vector<std::size_t> m_other_events;
   // The entry point's great circle, Earth-fixed, for downrange and crossrange.
   vec3 m_p0, m_along0, m_normal0;
   double m_last_downrange_angle = 0.0;
@@ -221,8 +229,25 @@ void engine::build_events() {
                                                   : crossing_direction::decreasing,
                         event_role::deploy, "deploy_" + p.name, outcome::stop_altitude, 0, i});
   }
-  for (auto& e : m_events)
-    e.sign = side_at_start(e);
+  for (std::size_t i = 0; i < m_events.size(); ++i) {
+    m_events[i].sign = side_at_start(m_events[i]);
+    (m_events[i].quantity == event_quantity::altitude ? m_altitude_events : m_other_events)
+        .push_back(i);
+  }
+  std::stable_sort(
+      m_altitude_events.begin(), m_altitude_events.end(),
+      [&](std::size_t a, std::size_t b) { return m_events[a].level < m_events[b].level; });
+  for (std::size_t i : m_altitude_events)
+    m_altitude_levels.push_back(m_events[i].level);
+}
+
+// The altitude events with a level in [low, high], by ascending level.
+std::span<const std::size_t> engine::altitude_events_in(double low, double high) const {
+  const auto first = std::lower_bound(m_altitude_levels.begin(), m_altitude_levels.end(), low);
+  const auto last = std::upper_bound(first, m_altitude_levels.end(), high);
+  return std::span(m_altitude_events)
+      .subspan(static_cast<std::size_t>(first - m_altitude_levels.begin()),
+               static_cast<std::size_t>(last - first));
 }
 
 double engine::event_value(const event_spec& e, double t, const entry_state& y) const {
@@ -484,24 +509,26 @@ engine::step_plan engine::step_limit(const rk& stepper, double t_max) const {
   constexpr double approach_short = 3e-4;
   constexpr double sliver = 0.01;  // of the step size: close enough to step across
   step_plan plan{t_max, false};
-  for (const auto& e : m_events) {
-    double dt = 0.0;
-    if (e.quantity == event_quantity::altitude) {
-      // Out of reach within the proposed step by the quadratic's own bound: no root to solve for.
-      const double dz = e.level - altitude;
-      if (std::abs(dz) > proposed * (std::abs(climb) + 0.5 * std::abs(climb_rate) * proposed))
-        continue;
-      dt = predicted_crossing_time(dz, climb, climb_rate);
-    } else if (e.quantity == event_quantity::time) {
-      dt = e.level - t;
-    }
+  const auto consider = [&](const event_spec& e, double dt) {
     if (!(dt > 0.0 && dt < proposed))
-      continue;
+      return;
     const bool approach = e.role == event_role::breakpoint &&
                           e.quantity == event_quantity::altitude && dt > sliver * proposed;
     const double end = approach ? t + (1.0 - approach_short) * dt : t + dt * (1.0 + 1e-6) + 1e-9;
     if (end < plan.t_limit)
       plan = {end, approach};
+  };
+  // Beyond this distance, the quadratic's own bound within the proposed step, no altitude level
+  // can be reached: no root to solve for.
+  const double reach = proposed * (std::abs(climb) + 0.5 * std::abs(climb_rate) * proposed);
+  for (std::size_t i : altitude_events_in(altitude - reach, altitude + reach)) {
+    const event_spec& e = m_events[i];
+    consider(e, predicted_crossing_time(e.level - altitude, climb, climb_rate));
+  }
+  for (std::size_t i : m_other_events) {
+    const event_spec& e = m_events[i];
+    if (e.quantity == event_quantity::time)
+      consider(e, e.level - t);
   }
   return plan;
 }
@@ -542,6 +569,7 @@ void engine::deploy(std::size_t canopy, double t, const entry_state& y) {
                      .peak_opening_load_g = m_res.events.back().state.load_g,
                      .peak_opening_load_time_s = t};
   if (p.inflation_time_s > 0.0) {
+    m_other_events.push_back(m_events.size());
     m_events.push_back({event_quantity::time, t + p.inflation_time_s,
                         ode::crossing_direction::increasing, event_role::inflated,
                         "inflated_" + p.name, outcome::stop_altitude, -1, canopy});
@@ -682,7 +710,9 @@ trajectory_result engine::run() {
   // sliver was rejected and the breakpoint approached again in shorter steps, the step size
   // before the first approach is the one to restore: the ones after it are the approach's own.
   double proposed_before_step = 0.0;
-  double proposed_before_approach = 0.0;  // since the last restart
+  double proposed_before_approach = 0.0;          // since the last restart
+  double altitude_before = m_dyn.altitude(m_y0);  // at the end of the step before
+  std::vector<std::size_t> unhandled;  // altitude events crossed in a step cut short before them
 
   while (true) {
     count();
@@ -695,6 +725,7 @@ trajectory_result engine::run() {
     if (stepper.t() > stepper.t_previous() && m_window.rising())
       previous = stepper;  // keep the last real step, when a peak search may need it
     proposed_before_step = stepper.next_step_size();
+    const double altitude0 = m_dyn.altitude(stepper.y());
     const step_plan plan = step_limit(stepper, t_max);
     if (plan.approach && proposed_before_approach == 0.0)
       proposed_before_approach = proposed_before_step;
@@ -715,34 +746,54 @@ trajectory_result engine::run() {
     // Crossings in this step, in time order.
     std::vector<located> found;
     const double altitude1 = m_dyn.altitude(y1);
-    for (std::size_t i = 0; i < m_events.size(); ++i) {
+    const auto examine = [&](std::size_t i) {
       auto& e = m_events[i];
       const double g1 =
           e.quantity == event_quantity::altitude ? altitude1 - e.level : event_value(e, t1, y1);
       const int s1 = g1 > 0.0 ? 1 : (g1 < 0.0 ? -1 : e.sign);
       if (s1 == e.sign)
-        continue;
+        return;
       const bool wanted = e.direction == ode::crossing_direction::any ||
                           (e.direction == ode::crossing_direction::increasing && s1 > 0) ||
                           (e.direction == ode::crossing_direction::decreasing && s1 < 0);
       if (!wanted) {
         e.sign = s1;
-        continue;
+        return;
       }
       if (!stepper.prepare_dense(m_dyn))
-        break;  // cannot happen after an accepted step
+        return;  // cannot happen after an accepted step
       const auto g = [&](double t) { return event_value(e, t, stepper.dense(t)); };
       const double g0 = g(t0);
       const double t_root =
           ode::locate_root(g, t0, g0, t1, g1, 1e-10 * std::max(1.0, std::abs(t1))).value_or(t1);
       found.push_back({t_root, i, s1});
+    };
+    // Only the altitude events that can have changed sides are looked at (the run's results are
+    // those of looking at all of them, for every example, bit for bit). An altitude event's
+    // recorded side is the one at this step's start or at the end of the step before (a step cut
+    // short by a restart leaves the events it did not reach on the side of its end), so only the
+    // levels between these altitudes and this step's end can have changed, and the crossings
+    // found in the step before but not handled (the step was cut short at an earlier one).
+    const auto [low, high] = std::minmax({altitude0, altitude_before, altitude1});
+    for (std::size_t i : altitude_events_in(low, high))
+      examine(i);
+    for (std::size_t i : unhandled) {
+      if (m_events[i].level < low || m_events[i].level > high)
+        examine(i);
     }
-    std::sort(found.begin(), found.end(),
-              [](const located& a, const located& b) { return a.t < b.t; });
+    unhandled.clear();
+    for (std::size_t i : m_other_events)
+      examine(i);
+    altitude_before = altitude1;
+    std::sort(found.begin(), found.end(), [](const located& a, const located& b) {
+      return a.t < b.t || (a.t == b.t && a.index < b.index);
+    });
 
     double t_kept = t1;  // how far this step stands
     bool ended = false, restarted = false;
-    for (const auto& hit : found) {
+    std::size_t handled = 0;
+    for (; handled < found.size(); ++handled) {
+      const located& hit = found[handled];
       auto& e = m_events[hit.index];
       const entry_state y_hit = stepper.dense(hit.t);
       e.sign = hit.new_sign;
@@ -806,6 +857,12 @@ trajectory_result engine::run() {
         }
       }
       break;
+    }
+    // Crossings after the one the step was cut short at (at the same time, when two events share
+    // a level) are looked at again by the next step, as are the events it reaches.
+    for (std::size_t k = handled + 1; k < found.size(); ++k) {
+      if (m_events[found[k].index].quantity == event_quantity::altitude)
+        unhandled.push_back(found[k].index);
     }
     if (ended)
       break;
