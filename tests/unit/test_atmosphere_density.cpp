@@ -65,6 +65,46 @@ TEST(AtmosphereDensity, ThesisIsSampleAndDen) {
               1e-21);
 }
 
+// density_continued, what the trajectory engine steps across a layer base with: each DEN row's
+// equation continued past its ends. Against thesis_density_slug_ft3 on a table of that row alone
+// (DEN's equation for the row, whatever the altitude), and density() itself inside the row.
+TEST(AtmosphereDensity, ThesisContinuesEachRowPastItsEnds) {
+  const thesis_atmosphere model;
+  ASSERT_TRUE(model.continues_layers());
+  const auto rows = builtin_den_dat();
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    const double base_m = rows[i].base_altitude_ft * units::ft;
+    const double top_m =
+        (i == 0 ? thesis_curve_fit_altitude_ft : rows[i - 1].base_altitude_ft) * units::ft;
+    const double inside = 0.5 * (base_m + top_m);
+    for (double z : {base_m - 2000.0, base_m - 1.0, base_m, inside, top_m - 1.0, top_m + 1.0,
+                     top_m + 2000.0}) {
+      if (z / units::ft > thesis_curve_fit_altitude_ft)
+        continue;  // (thesis_density_slug_ft3 is the curve fit there, whatever the table)
+      const double row_alone =
+          thesis_density_slug_ft3(z / units::ft, rows.subspan(i, 1)) * units::slug_per_ft3;
+      EXPECT_EQ(model.density_continued(z, inside), row_alone) << "row " << i << " at " << z;
+      if (z >= base_m && z < top_m) {
+        EXPECT_EQ(model.density_continued(z, inside), model.density(z)) << "row " << i;
+      }
+    }
+  }
+  // Smooth where density() jumps: at each base the rows differ by 0.14% to 0.55% (measured
+  // 1.4e-3 at 172,000 ft to 5.5e-3 at 262,000 ft), and at 360,000 ft the fit by 3%; 1 cm either
+  // side, the layer above continued differs from its own value by the slope alone, 2 cm / H
+  // with H > 5 km: below 4e-6.
+  std::vector<double> bases = {thesis_curve_fit_altitude_ft * units::ft};
+  for (const auto& row : rows) {
+    if (row.base_altitude_ft > 0.0)
+      bases.push_back(row.base_altitude_ft * units::ft);
+  }
+  for (double b : bases) {
+    const double above = model.density(b + 0.01);
+    EXPECT_GT(std::abs(model.density(b - 0.01) / above - 1.0), 1e-3) << "a jump at " << b;
+    EXPECT_NEAR(model.density_continued(b - 0.01, b + 100.0) / above, 1.0, 1e-5) << "at " << b;
+  }
+}
+
 TEST(AtmosphereDensity, ThesisWithACustomTableIsSample) {
   // Rows of a user's DEN table: the precomputed constants come from them, not the built-in copy.
   std::vector<thesis_density_layer> rows(builtin_den_dat().begin(), builtin_den_dat().end());

@@ -4,8 +4,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <memory>
 #include <string>
 
+#include "core/atmosphere/density_factor.hpp"
 #include "core/entry/trajectory.hpp"
 #include "core/units.hpp"
 #include "io/scenario_file.hpp"
@@ -54,7 +56,8 @@ TEST(TrajectoryThesisCases, RunToTheLowestAltitudeWithoutFailure) {
 // similar profile): 193 steps and 1 rejection with DOPRI5 at rtol = atol = 1e-8. Before the
 // step size was restored after a crossing and the approach aimed short, the thesis run took
 // 263 steps with 17 rejections (commit 0830eb6); 214 with 6 with the approach 0.5% short (commit
-// b886d4c), 194 with 3 at 0.03%.
+// b886d4c), 194 with 3 at 0.03%; 185 with 4 now that the layers are continued across the bases
+// (the US 1976 run: 192 with 4).
 TEST(TrajectoryThesisCases, LayerBasesCostAFewStepsEach) {
   const std::vector<io::override_setting> tight = {{"integrator.relative_tolerance", "1e-8"},
                                                    {"integrator.absolute_tolerance", "1e-8"}};
@@ -67,6 +70,36 @@ TEST(TrajectoryThesisCases, LayerBasesCostAFewStepsEach) {
   constexpr std::size_t crossings = 9;
   EXPECT_LE(thesis.steps, smooth.steps + 3 * crossings);
   EXPECT_LE(thesis.rejected_steps, smooth.rejected_steps + crossings);
+}
+
+// The thesis model's layer bases are stepped across with the layer a step starts in continued
+// (atmosphere_model::density_continued) and the run restarted at the located crossing. The same
+// model wrapped in a unit density factor does not continue its layers, so the engine falls back
+// to stopping short of each base and stepping across with a sliver: the same flight by another
+// step sequence. Measured at rtol = atol = 1e-10: the two agree to 6e-11 (peak load, end time,
+// end speed, heat load); the bound is 10 times the tolerance. Continuing costs fewer
+// evaluations: 2,705 against 2,903 (DOPRI5), 1,352 against 1,792 (DOP853).
+TEST(TrajectoryThesisCases, ContinuedLayersAgreeWithStoppingAtEachBase) {
+  for (const char* method : {"dopri5", "dop853"}) {
+    SCOPED_TRACE(method);
+    auto s = example("freeflyer-3deg", {{"integrator.method", method},
+                                        {"integrator.relative_tolerance", "1e-10"},
+                                        {"integrator.absolute_tolerance", "1e-10"}});
+    ASSERT_TRUE(s.atmosphere.model->continues_layers());
+    const auto continued = run_trajectory(s, {.record_samples = false});
+    s.atmosphere.model = std::make_shared<scaled_atmosphere>(
+        s.atmosphere.model, density_factor_profile{{0.0, 200e3}, {1.0, 1.0}});
+    ASSERT_FALSE(s.atmosphere.model->continues_layers());
+    const auto stopped = run_trajectory(s, {.record_samples = false});
+    ASSERT_EQ(continued.end, outcome::stop_altitude);
+    ASSERT_EQ(stopped.end, outcome::stop_altitude);
+    EXPECT_NEAR(continued.max_load.load_g / stopped.max_load.load_g, 1.0, 1e-9);
+    EXPECT_NEAR(continued.final_state.time_s / stopped.final_state.time_s, 1.0, 1e-9);
+    EXPECT_NEAR(continued.final_state.velocity_m_s / stopped.final_state.velocity_m_s, 1.0, 1e-9);
+    EXPECT_NEAR(continued.final_state.heat_load_j_m2 / stopped.final_state.heat_load_j_m2, 1.0,
+                1e-9);
+    EXPECT_LT(continued.function_evaluations, stopped.function_evaluations);
+  }
 }
 
 TEST(TrajectoryThesisCases, ConvergeAsTheToleranceTightens) {

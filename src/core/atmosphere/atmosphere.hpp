@@ -42,6 +42,17 @@ class atmosphere_model {
   // Altitudes where the model's derivatives jump (layer bases, table rows), ascending. An
   // integrator stops at these so the kinks do not spoil its step control.
   [[nodiscard]] virtual std::vector<double> breakpoints_m() const { return {}; }
+  // The density at altitude_m by the formula of the layer that holds layer_altitude_m, continued
+  // past that layer's ends: smooth through the breakpoints, so that an integration step towards
+  // one has no jump or kink to measure (the trajectory engine steps across a layer base with the
+  // layer it starts in and restarts at the crossing it locates). density(altitude_m), the same
+  // bits, when both altitudes are in the same layer; where the continued formula is not usable
+  // (not finite and > 0), density(altitude_m). Only for models whose continues_layers() is true.
+  [[nodiscard]] virtual double density_continued(double altitude_m,
+                                                 double /*layer_altitude_m*/) const {
+    return density(altitude_m);
+  }
+  [[nodiscard]] virtual bool continues_layers() const { return false; }
 };
 
 using atmosphere_ptr = std::shared_ptr<const atmosphere_model>;

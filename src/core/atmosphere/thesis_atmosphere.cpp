@@ -166,18 +166,18 @@ thesis_atmosphere::thesis_atmosphere(std::vector<thesis_density_layer> layers) {
   m_top_scale_height_ft = 1.0 / (std::log(10.0) * 2.88e15 * 2.7 * std::pow(z, -3.7));
 }
 
-double thesis_atmosphere::density_slug_ft3(double z_ft,
+double thesis_atmosphere::density_slug_ft3(double z_ft, double layer_z_ft,
                                            const detail::thesis_prepared_layer*& layer) const {
   layer = nullptr;
-  if (z_ft > thesis_valid_top_ft)
+  if (layer_z_ft > thesis_valid_top_ft)
     return m_top_density_slug_ft3 * std::exp(-(z_ft - thesis_valid_top_ft) / m_top_scale_height_ft);
-  if (z_ft > thesis_curve_fit_altitude_ft)
+  if (layer_z_ft > thesis_curve_fit_altitude_ft)
     return curve_fit_slug_ft3(z_ft);
   // DEN's search (layer_for): the first row, in file order, whose base is at or below z; else the
   // last row, continued downward.
   layer = &m_layers.back();
   for (const auto& l : m_layers) {
-    if (l.base_altitude_ft <= z_ft) {
+    if (l.base_altitude_ft <= layer_z_ft) {
       layer = &l;
       break;
     }
@@ -187,14 +187,24 @@ double thesis_atmosphere::density_slug_ft3(double z_ft,
 
 double thesis_atmosphere::density(double altitude_m) const {
   const detail::thesis_prepared_layer* layer = nullptr;
-  return density_slug_ft3(altitude_m / units::ft, layer) * units::slug_per_ft3;
+  const double z_ft = altitude_m / units::ft;
+  return density_slug_ft3(z_ft, z_ft, layer) * units::slug_per_ft3;
+}
+
+double thesis_atmosphere::density_continued(double altitude_m, double layer_altitude_m) const {
+  const detail::thesis_prepared_layer* layer = nullptr;
+  const double rho = density_slug_ft3(altitude_m / units::ft, layer_altitude_m / units::ft, layer) *
+                     units::slug_per_ft3;
+  // A row continued far enough to reach T <= 0 (thousands of feet past its end; a step past a
+  // base goes a few hundred) has no usable value.
+  return std::isfinite(rho) && rho > 0.0 ? rho : density(altitude_m);
 }
 
 atmosphere_sample thesis_atmosphere::sample(double altitude_m) const {
   const double z_ft = altitude_m / units::ft;
   const detail::thesis_prepared_layer* layer = nullptr;
   atmosphere_sample out;
-  out.density_kg_m3 = density_slug_ft3(z_ft, layer) * units::slug_per_ft3;
+  out.density_kg_m3 = density_slug_ft3(z_ft, z_ft, layer) * units::slug_per_ft3;
   // The temperature of the layer the density came from: defined up to 360,000 ft.
   if (layer && z_ft <= thesis_curve_fit_altitude_ft) {
     const double t_degR = layer->p_degR + layer->q_degR_per_ft * z_ft;

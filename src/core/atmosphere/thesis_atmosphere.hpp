@@ -76,10 +76,15 @@ class thesis_atmosphere final : public atmosphere_model {
   [[nodiscard]] std::string name() const override { return "thesis"; }
   [[nodiscard]] altitude_range valid_range() const override;
   [[nodiscard]] std::vector<double> breakpoints_m() const override;
+  // Each DEN.DAT row's equation, the curve fit and the exponential above 500,000 ft continued
+  // past their ends (thesis_density_slug_ft3 on a one-row table gives the same for a row).
+  [[nodiscard]] double density_continued(double altitude_m, double layer_altitude_m) const override;
+  [[nodiscard]] bool continues_layers() const override { return true; }
 
  private:
-  // The density [slug/ft3] at z_ft, and the layer it came from (null above 360,000 ft).
-  [[nodiscard]] double density_slug_ft3(double z_ft,
+  // The density [slug/ft3] at z_ft by the piece (a row, the fit, the exponential above) that
+  // holds layer_z_ft, and the row it came from (null for the fit and above).
+  [[nodiscard]] double density_slug_ft3(double z_ft, double layer_z_ft,
                                         const detail::thesis_prepared_layer*& layer) const;
 
   std::vector<detail::thesis_prepared_layer> m_layers;

@@ -110,7 +110,8 @@ std::optional<double> mach_number(const atmosphere_sample& air, double speed_m_s
 // One computation of the air's forces for the right-hand side, evaluate() and peaks(), so that
 // the load and heat flux the engine tracks are the bits of those it reports.
 [[gnu::always_inline]] inline entry_dynamics::air_forces entry_dynamics::air_forces_at(
-    double t, const entry_state& y, bool full, vec3* gravity_out) const {
+    double t, const entry_state& y, bool full, vec3* gravity_out,
+    const double* layer_altitude_m) const {
   air_forces f;  // (not f{}: zeroing the members set below anyway showed in the profile)
   const vec3 r{y[0], y[1], y[2]};
   f.relative_velocity_m_s = vec3{y[3], y[4], y[5]} - cross(omega(), r);
@@ -120,9 +121,13 @@ std::optional<double> mach_number(const atmosphere_sample& air, double speed_m_s
   const bool needs_mach = !m_constant_aero && m_s->aero.needs_mach();
   // Built in place, and copied into f only for `full` (assigning its optionals into f at every
   // call added a quarter to the exponential model's right-hand side).
-  const atmosphere_sample air =
-      full || needs_mach ? model.sample(f.altitude_m)
-                         : atmosphere_sample{.density_kg_m3 = model.density(f.altitude_m)};
+  atmosphere_sample air = full || needs_mach ? model.sample(f.altitude_m)
+                          : layer_altitude_m
+                              ? atmosphere_sample{.density_kg_m3 = model.density_continued(
+                                                      f.altitude_m, *layer_altitude_m)}
+                              : atmosphere_sample{.density_kg_m3 = model.density(f.altitude_m)};
+  if (layer_altitude_m && (full || needs_mach))
+    air.density_kg_m3 = model.density_continued(f.altitude_m, *layer_altitude_m);
   if (full)
     f.air = air;
   const double v = norm(f.relative_velocity_m_s);
@@ -191,9 +196,10 @@ entry_dynamics::peak_quantities entry_dynamics::peaks_from_derivative(
 
 // The right-hand side computes only what the motion needs (no loads, no Mach unless the
 // aerodynamics are keyed by it); evaluate() gives everything for the outputs.
-void entry_dynamics::operator()(double t, const entry_state& y, entry_state& dydt) const {
+[[gnu::always_inline]] inline void entry_dynamics::derivative(
+    double t, const entry_state& y, entry_state& dydt, const double* layer_altitude_m) const {
   vec3 g;
-  const air_forces f = air_forces_at(t, y, false, &g);
+  const air_forces f = air_forces_at(t, y, false, &g, layer_altitude_m);
   const vec3 a = g + f.acceleration_m_s2;
   dydt[0] = y[3];
   dydt[1] = y[4];
@@ -202,6 +208,15 @@ void entry_dynamics::operator()(double t, const entry_state& y, entry_state& dyd
   dydt[4] = a.y;
   dydt[5] = a.z;
   dydt[6] = f.heat_flux_w_m2;
+}
+
+void entry_dynamics::operator()(double t, const entry_state& y, entry_state& dydt) const {
+  derivative(t, y, dydt, nullptr);
+}
+
+void entry_dynamics::in_layer(double t, const entry_state& y, entry_state& dydt,
+                              double layer_altitude_m) const {
+  derivative(t, y, dydt, &layer_altitude_m);
 }
 
 }  // namespace reentry

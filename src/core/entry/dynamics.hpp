@@ -63,6 +63,11 @@ class entry_dynamics {
 
   // The right-hand side for the integrators.
   void operator()(double t, const entry_state& y, entry_state& dydt) const;
+  // The same with the atmosphere's layer that holds layer_altitude_m continued past its ends
+  // (atmosphere_model::density_continued): smooth across a layer base, so that one step can
+  // cross it and the crossing be located on its dense output. The same bits as operator() in
+  // that layer.
+  void in_layer(double t, const entry_state& y, entry_state& dydt, double layer_altitude_m) const;
 
   [[nodiscard]] point_values evaluate(double t, const entry_state& y) const;
   // load_g and heat_flux_w_m2 of evaluate(), the same bits, at about the cost of one right-hand
@@ -107,7 +112,12 @@ class entry_dynamics {
   // full: the whole atmosphere sample (temperature, speed of sound) for the outputs. gravity_out,
   // if not null, receives the gravitational acceleration (the right-hand side and evaluate() need
   // it, peaks() does not).
-  air_forces air_forces_at(double t, const entry_state& y, bool full, vec3* gravity_out) const;
+  // layer_altitude_m, if not null: the atmosphere layer to continue (in_layer()).
+  air_forces air_forces_at(double t, const entry_state& y, bool full, vec3* gravity_out,
+                           const double* layer_altitude_m = nullptr) const;
+  // The right-hand side, with the layer to continue or null.
+  void derivative(double t, const entry_state& y, entry_state& dydt,
+                  const double* layer_altitude_m) const;
   vec3 gravity(const vec3& r) const;
   // The aerodynamic acceleration (lift and drag) for air-relative velocity v_rel at position r,
   // given the dynamic pressure times area over mass and the coefficients.

@@ -60,6 +60,23 @@ struct event_spec {
   outcome ends_with = outcome::stop_altitude;
   int sign = 0;            // the side of the level the run is on: -1 below, +1 above
   std::size_t canopy = 0;  // deploy and inflated: which parachute
+  // A layer base the right-hand side steps across with the layer it starts in continued
+  // (atmosphere_model::continues_layers): no approach, the crossing is located and restarted at.
+  bool continued = false;
+};
+
+// The right-hand side for a step: with the atmosphere layer the step starts in continued
+// across the layer bases (entry_dynamics::in_layer), where the model can continue its layers.
+struct step_rhs {
+  const entry_dynamics* dynamics;
+  bool layered;
+  double layer_altitude_m;
+  void operator()(double t, const entry_state& y, entry_state& dydt) const {
+    if (layered)
+      dynamics->in_layer(t, y, dydt, layer_altitude_m);
+    else
+      (*dynamics)(t, y, dydt);
+  }
 };
 
 struct located {
@@ -85,6 +102,7 @@ class engine {
  private:
   void set_initial_state();
   void build_events();
+  step_rhs rhs_from(const entry_state& y) const;
   std::span<const std::size_t> altitude_events_in(double low, double high) const;
   double event_value(const event_spec& e, double t, const entry_state& y) const;
   int side_at_start(const event_spec& e) const;
@@ -202,10 +220,15 @@ void engine::build_events() {
     m_events.push_back({event_quantity::mach, m, crossing_direction::any, event_role::report,
                         "mach_" + std::string(digits, end)});
   }
+  const bool continued = m_s.atmosphere.model->continues_layers();
   for (double b : m_s.atmosphere.model->breakpoints_m()) {
     if (b > 0.0) {
-      m_events.push_back({event_quantity::altitude, b, crossing_direction::any,
-                          event_role::breakpoint, "atmosphere_breakpoint"});
+      m_events.push_back({.quantity = event_quantity::altitude,
+                          .level = b,
+                          .direction = crossing_direction::any,
+                          .role = event_role::breakpoint,
+                          .name = "atmosphere_breakpoint",
+                          .continued = continued});
     }
   }
   if (m_s.aero.is_table()) {
@@ -239,6 +262,15 @@ void engine::build_events() {
       [&](std::size_t a, std::size_t b) { return m_events[a].level < m_events[b].level; });
   for (std::size_t i : m_altitude_events)
     m_altitude_levels.push_back(m_events[i].level);
+}
+
+// For a step from y: the layer is the one y is in, or about to enter (a micrometre along the
+// climb or descent, so that a restart located on a layer base takes the layer it goes into).
+step_rhs engine::rhs_from(const entry_state& y) const {
+  if (!m_s.atmosphere.model->continues_layers())
+    return {&m_dyn, false, 0.0};
+  const double radial = y[0] * y[3] + y[1] * y[4] + y[2] * y[5];
+  return {&m_dyn, true, m_dyn.altitude(y) + std::copysign(1e-6, radial)};
 }
 
 // The altitude events with a level in [low, high], by ascending level.
@@ -378,9 +410,9 @@ void engine::track_peaks(rk& previous, rk& current, double t_end, const entry_st
 
 void engine::record_peak(const char* name, bool load, double a, double b, double middle,
                          rk& previous, rk& current, bool previous_valid) {
-  if (previous_valid && !previous.prepare_dense(m_dyn))
+  if (previous_valid && !previous.prepare_dense(rhs_from(previous.y_previous())))
     previous_valid = false;
-  if (!current.prepare_dense(m_dyn))
+  if (!current.prepare_dense(rhs_from(current.y_previous())))
     return;
   const double t0 = current.t_previous();
   const auto state_at = [&](double t) {
@@ -508,13 +540,18 @@ engine::step_plan engine::step_limit(const rk& stepper, double t_max) const {
   // 0.5% used before had a sliver rejected at 4 of 9 layer bases, each then costing 6 steps.
   constexpr double approach_short = 3e-4;
   constexpr double sliver = 0.01;  // of the step size: close enough to step across
+  // A layer base the step crosses with its layer continued is aimed 1% past (of the predicted
+  // time to it), beyond the prediction's error, so that the step reaches it.
+  constexpr double past_continued = 0.01;
   step_plan plan{t_max, false};
   const auto consider = [&](const event_spec& e, double dt) {
     if (!(dt > 0.0 && dt < proposed))
       return;
-    const bool approach = e.role == event_role::breakpoint &&
+    const bool approach = e.role == event_role::breakpoint && !e.continued &&
                           e.quantity == event_quantity::altitude && dt > sliver * proposed;
-    const double end = approach ? t + (1.0 - approach_short) * dt : t + dt * (1.0 + 1e-6) + 1e-9;
+    const double end = approach      ? t + (1.0 - approach_short) * dt
+                       : e.continued ? t + dt * (1.0 + past_continued)
+                                     : t + dt * (1.0 + 1e-6) + 1e-9;
     if (end < plan.t_limit)
       plan = {end, approach};
   };
@@ -600,7 +637,7 @@ void engine::track_opening_loads(double t_from, double t_to, rk& stepper) {
     const canopy_schedule& c = m_schedule[k];
     const double lo = std::max(t_from, c.deploy_time_s);
     const double hi = std::min(t_to, c.deploy_time_s + c.inflation_time_s);
-    if (!(hi > lo) || !stepper.prepare_dense(m_dyn))
+    if (!(hi > lo) || !stepper.prepare_dense(rhs_from(stepper.y_previous())))
       continue;
     const auto load = [&](double t) { return m_dyn.peaks(t, stepper.dense(t)).load_g; };
     constexpr int n = 8;
@@ -691,7 +728,7 @@ trajectory_result engine::run() {
              {.relative = m_s.integrator.relative_tolerance,
               .absolute = m_s.integrator.absolute_tolerance},
              m_opt.record_samples ? ode::dense_policy::every_step : ode::dense_policy::on_request);
-  stepper.start(m_dyn, 0.0, m_y0);
+  stepper.start(rhs_from(m_y0), 0.0, m_y0);
   rk previous = stepper;
   const double t_max = m_s.stop.time_s;
   const auto count = [&] {
@@ -701,7 +738,7 @@ trajectory_result engine::run() {
   };
   // After a kink or a jump (a breakpoint, the end of a coast) the integrator starts afresh from
   // the located state, keeping its step size.
-  const auto restart = [&](double t, const entry_state& y) { stepper.reset(m_dyn, t, y); };
+  const auto restart = [&](double t, const entry_state& y) { stepper.reset(rhs_from(y), t, y); };
   // The step that crosses a breakpoint straddles the kink or jump, so its error estimate
   // measures the jump, not the smooth solution, and the step size it proposes is a sliver (a
   // 0.55% density jump of the thesis model gave 1e-6 s where 6 s was being taken): after a
@@ -729,7 +766,7 @@ trajectory_result engine::run() {
     const step_plan plan = step_limit(stepper, t_max);
     if (plan.approach && proposed_before_approach == 0.0)
       proposed_before_approach = proposed_before_step;
-    const ode::step_status status = stepper.step(m_dyn, plan.t_limit);
+    const ode::step_status status = stepper.step(rhs_from(stepper.y()), plan.t_limit);
     if (status != ode::step_status::accepted) {
       const std::string why = status == ode::step_status::non_finite
                                   ? "the equations of motion gave a non-finite value"
@@ -760,7 +797,7 @@ trajectory_result engine::run() {
         e.sign = s1;
         return;
       }
-      if (!stepper.prepare_dense(m_dyn))
+      if (!stepper.prepare_dense(rhs_from(stepper.y_previous())))
         return;  // cannot happen after an accepted step
       const auto g = [&](double t) { return event_value(e, t, stepper.dense(t)); };
       const double g0 = g(t0);
@@ -825,9 +862,12 @@ trajectory_result engine::run() {
         finish(e.ends_with, "", hit.t, y_hit);
         ended = true;
       } else if (e.role == event_role::breakpoint) {
-        stepper.reset(
-            m_dyn, hit.t, y_hit,
-            std::max({stepper.next_step_size(), proposed_before_step, proposed_before_approach}));
+        // A continued layer base was crossed by a step with a smooth right-hand side: its own
+        // proposal holds (embedded_rk keeps the planned size when the step was cut short).
+        stepper.reset(rhs_from(y_hit), hit.t, y_hit,
+                      e.continued ? stepper.next_step_size()
+                                  : std::max({stepper.next_step_size(), proposed_before_step,
+                                              proposed_before_approach}));
         restarted = true;
       } else if (hit.new_sign < 0) {
         record("interface_entry", hit.t, y_hit);
