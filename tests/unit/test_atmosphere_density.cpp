@@ -105,6 +105,29 @@ TEST(AtmosphereDensity, ThesisContinuesEachRowPastItsEnds) {
   }
 }
 
+// A density factor over a model that continues its layers continues too: the inner layer and the
+// profile's piece (here the segment from 50 to 100 km, factor 1.2 to 0.9) both continued.
+TEST(AtmosphereDensity, ScaledThesisContinuesLayersAndSegments) {
+  const auto thesis = std::make_shared<thesis_atmosphere>();
+  const scaled_atmosphere model(thesis,
+                                density_factor_profile{{0.0, 50e3, 100e3}, {1.0, 1.2, 0.9}});
+  ASSERT_TRUE(model.continues_layers());
+  // Inside one inner layer and one segment: density() to the bit.
+  EXPECT_EQ(model.density_continued(55e3, 56e3), model.density(55e3));
+  // The 50-100 km segment continued down to 45 km: 1.2 - 5/50 * (0.9 - 1.2) = 1.23, and the
+  // inner thesis layer of 52 km continued with it.
+  EXPECT_NEAR(model.density_continued(45e3, 52e3) / thesis->density_continued(45e3, 52e3), 1.23,
+              1e-15);
+  // A one-point profile (the Monte Carlo's density scale) is a constant: only the inner layer.
+  const scaled_atmosphere constant(thesis, density_factor_profile{{0.0}, {1.1}});
+  EXPECT_NEAR(constant.density_continued(45e3, 52e3) / thesis->density_continued(45e3, 52e3), 1.1,
+              1e-15);
+  // Over a model that does not continue (US 1976), neither does the scaled one.
+  EXPECT_FALSE(
+      scaled_atmosphere(std::make_shared<us1976_atmosphere>(), density_factor_profile{{0.0}, {1.1}})
+          .continues_layers());
+}
+
 TEST(AtmosphereDensity, ThesisWithACustomTableIsSample) {
   // Rows of a user's DEN table: the precomputed constants come from them, not the built-in copy.
   std::vector<thesis_density_layer> rows(builtin_den_dat().begin(), builtin_den_dat().end());

@@ -6,8 +6,9 @@
 #include <cmath>
 #include <memory>
 #include <string>
+#include <vector>
 
-#include "core/atmosphere/density_factor.hpp"
+#include "core/atmosphere/thesis_atmosphere.hpp"
 #include "core/entry/trajectory.hpp"
 #include "core/units.hpp"
 #include "io/scenario_file.hpp"
@@ -72,13 +73,28 @@ TEST(TrajectoryThesisCases, LayerBasesCostAFewStepsEach) {
   EXPECT_LE(thesis.rejected_steps, smooth.rejected_steps + crossings);
 }
 
+// The thesis model as it is, but without continuing its layers: the engine then stops short of
+// each base and steps across it with a sliver.
+class thesis_without_continuation final : public atmosphere_model {
+ public:
+  [[nodiscard]] atmosphere_sample sample(double z) const override { return m_model.sample(z); }
+  [[nodiscard]] double density(double z) const override { return m_model.density(z); }
+  [[nodiscard]] std::string name() const override { return "thesis, not continued"; }
+  [[nodiscard]] altitude_range valid_range() const override { return m_model.valid_range(); }
+  [[nodiscard]] std::vector<double> breakpoints_m() const override {
+    return m_model.breakpoints_m();
+  }
+
+ private:
+  thesis_atmosphere m_model;
+};
+
 // The thesis model's layer bases are stepped across with the layer a step starts in continued
-// (atmosphere_model::density_continued) and the run restarted at the located crossing. The same
-// model wrapped in a unit density factor does not continue its layers, so the engine falls back
-// to stopping short of each base and stepping across with a sliver: the same flight by another
-// step sequence. Measured at rtol = atol = 1e-10: the two agree to 6e-11 (peak load, end time,
-// end speed, heat load); the bound is 10 times the tolerance. Continuing costs fewer
-// evaluations: 2,705 against 2,903 (DOPRI5), 1,352 against 1,792 (DOP853).
+// (atmosphere_model::density_continued) and the run restarted at the located crossing. Without
+// the continuation the engine stops short of each base and steps across with a sliver: the same
+// flight by another step sequence. Measured at rtol = atol = 1e-10: the two agree to 6e-11 (peak
+// load, end time, end speed, heat load); the bound is 10 times the tolerance. Continuing costs
+// fewer evaluations: 2,705 against 2,903 (DOPRI5), 1,352 against 1,792 (DOP853).
 TEST(TrajectoryThesisCases, ContinuedLayersAgreeWithStoppingAtEachBase) {
   for (const char* method : {"dopri5", "dop853"}) {
     SCOPED_TRACE(method);
@@ -87,9 +103,7 @@ TEST(TrajectoryThesisCases, ContinuedLayersAgreeWithStoppingAtEachBase) {
                                         {"integrator.absolute_tolerance", "1e-10"}});
     ASSERT_TRUE(s.atmosphere.model->continues_layers());
     const auto continued = run_trajectory(s, {.record_samples = false});
-    s.atmosphere.model = std::make_shared<scaled_atmosphere>(
-        s.atmosphere.model, density_factor_profile{{0.0, 200e3}, {1.0, 1.0}});
-    ASSERT_FALSE(s.atmosphere.model->continues_layers());
+    s.atmosphere.model = std::make_shared<thesis_without_continuation>();
     const auto stopped = run_trajectory(s, {.record_samples = false});
     ASSERT_EQ(continued.end, outcome::stop_altitude);
     ASSERT_EQ(stopped.end, outcome::stop_altitude);

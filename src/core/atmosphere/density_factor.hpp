@@ -41,6 +41,11 @@ class scaled_atmosphere final : public atmosphere_model {
   // The inner model's breakpoints and the profile's points (kinks of the factor), merged,
   // ascending, without duplicates.
   [[nodiscard]] std::vector<double> breakpoints_m() const override;
+  // Where the inner model continues its layers: the inner layer and the profile's piece (a
+  // segment between two points, or the constant beyond an end) that hold layer_altitude_m, both
+  // continued to altitude_m.
+  [[nodiscard]] double density_continued(double altitude_m, double layer_altitude_m) const override;
+  [[nodiscard]] bool continues_layers() const override { return m_inner->continues_layers(); }
 
   [[nodiscard]] const atmosphere_ptr& inner() const { return m_inner; }
   [[nodiscard]] const density_factor_profile& profile() const { return m_profile; }
