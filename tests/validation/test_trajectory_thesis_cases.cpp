@@ -3,14 +3,18 @@
 // (the 1991 method) at a 100 ft interval. docs/trajectory.md explains the differences.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
 
+#include "core/analysis/dispersion.hpp"
 #include "core/atmosphere/thesis_atmosphere.hpp"
 #include "core/entry/trajectory.hpp"
 #include "core/units.hpp"
+#include "io/montecarlo_run.hpp"
 #include "io/scenario_file.hpp"
 
 namespace reentry {
@@ -113,6 +117,43 @@ TEST(TrajectoryThesisCases, ContinuedLayersAgreeWithStoppingAtEachBase) {
     EXPECT_NEAR(continued.final_state.heat_load_j_m2 / stopped.final_state.heat_load_j_m2, 1.0,
                 1e-9);
     EXPECT_LT(continued.function_evaluations, stopped.function_evaluations);
+  }
+}
+
+// A peak next to a layer base, where the thesis model's density jumps down 0.14-0.55%: the
+// engine's maximum must be the trajectory's. Samples of examples/freeflyer-montecarlo.toml (seed
+// 1, `reentry montecarlo --replay N`) whose load peaks within 5 s of the base at 172,000 ft
+// (52,426 m): 1,631 peaks after it, 84 and 734 (at rtol 1e-9) before it, inside the step that
+// crosses it. The reference is the largest load of the written trajectory sampled every 0.01 s
+// (events left out). The samples lie on the computed trajectory, so none exceeds its maximum,
+// and about a smooth maximum they read low by at most |f''| dt^2 / 8 = 4e-8 g (|f''| = 3e-3
+// g/s2 measured there): the engine's value must be at least theirs (less 1e-8 g for the
+// search's time tolerance) and within 1e-6 relative of it. Before the peak window restarted at each
+// base, the engine reported 3.108 g at 144.1 s (the value at the base) for sample 1,631, whose
+// trajectory reaches 3.146 g at 149.2 s, and missed such peaks in 13% of the Monte Carlo's samples.
+TEST(TrajectoryThesisCases, PeaksNextToALayerBaseAreFound) {
+  struct case_ {
+    std::uint64_t index;
+    const char* rtol;
+  };
+  for (const case_ c : {case_{1631, "1e-6"}, case_{84, "1e-6"}, case_{734, "1e-9"}}) {
+    SCOPED_TRACE(c.index);
+    const auto plan = io::read_montecarlo_plan(
+        std::string(REENTRY_SOURCE_DIR) + "/examples/freeflyer-montecarlo.toml",
+        {{"integrator.relative_tolerance", c.rtol}, {"output.step", "0.01 s"}});
+    const auto dispersed = analysis::disperse(plan, 1, c.index);
+    ASSERT_EQ(dispersed.status, analysis::sample_status::flown);
+    const auto r = run_trajectory(dispersed.s);
+    double sampled = 0.0;
+    for (const auto& x : r.samples) {
+      const bool event = std::any_of(r.events.begin(), r.events.end(),
+                                     [&](const auto& e) { return e.state.time_s == x.time_s; });
+      if (!event && x.load_g > sampled)
+        sampled = x.load_g;
+    }
+    EXPECT_GE(r.max_load.load_g, sampled - 1e-8);
+    EXPECT_NEAR(r.max_load.load_g / sampled, 1.0, 1e-6);
+    EXPECT_GT(std::abs(r.max_load.altitude_m - 52425.6), 1.0);  // a maximum, not the base's step
   }
 }
 

@@ -110,8 +110,12 @@ class engine {
   void record(const std::string& name, double t, const entry_state& y);
   void emit_regular_samples(double t_from, double t_to, const rk& stepper);
   void track_peaks(rk& previous, rk& current, double t_end, const entry_state& y_end);
-  void record_peak(const char* name, bool load, double a, double b, double middle, rk& previous,
-                   rk& current, bool previous_valid);
+  void record_peak(const char* name, bool load, double a, double b, rk& previous, rk& current,
+                   bool previous_valid);
+  void add_to_peak_window(rk& previous, rk& current, double t_end,
+                          const entry_dynamics::peak_quantities& p);
+  void close_peaks_before_jump(double t, rk& previous, rk& current);
+  void restart_peak_window(double t, const entry_state& y, const rk& stepper);
   void finish(outcome o, const std::string& cause, double t, const entry_state& y);
   bool coast_to_next_entry(double& t, entry_state& y);
   struct step_plan {
@@ -152,6 +156,40 @@ class engine {
       return count >= 2 && (load[count - 1] > load[count - 2] || heat[count - 1] > heat[count - 2]);
     }
   } m_window;
+  // A raise of the flight's maximum load or heat flux by a value that is not listed as an event
+  // (the value before a layer base's jump, mostly): the state is kept and its sample built only
+  // when the maximum is read as a sample (settle_maxima), since sample() costs about five
+  // right-hand sides and the maxima rise at most layer bases of a descent.
+  struct pending_maximum {
+    bool pending = false;
+    double value = 0.0;
+    double t = 0.0;
+    entry_state y{};
+  } m_pending_load, m_pending_heat;
+  [[nodiscard]] double max_load_g() const {
+    return m_pending_load.pending ? m_pending_load.value : m_res.max_load.load_g;
+  }
+  [[nodiscard]] double max_heat_flux() const {
+    return m_pending_heat.pending ? m_pending_heat.value : m_res.max_heat_flux.heat_flux_w_m2;
+  }
+  void raise_maximum(bool load, double value, double t, const entry_state& y) {
+    if (value > (load ? max_load_g() : max_heat_flux()))
+      (load ? m_pending_load : m_pending_heat) = {true, value, t, y};
+  }
+  void set_max_load(const trajectory_sample& s) {
+    m_res.max_load = s;
+    m_pending_load.pending = false;
+  }
+  void set_max_heat_flux(const trajectory_sample& s) {
+    m_res.max_heat_flux = s;
+    m_pending_heat.pending = false;
+  }
+  void settle_maxima() {
+    if (m_pending_load.pending)
+      set_max_load(sample(m_pending_load.t, m_pending_load.y));
+    if (m_pending_heat.pending)
+      set_max_heat_flux(sample(m_pending_heat.t, m_pending_heat.y));
+  }
   // Deployed canopies (index into the scenario's parachutes, parallel to m_res.parachutes).
   std::vector<std::size_t> m_deployed;
   std::vector<canopy_schedule> m_schedule;
@@ -378,6 +416,11 @@ void engine::track_peaks(rk& previous, rk& current, double t_end, const entry_st
   const auto p = t_end == current.t() && y_end == current.y()
                      ? m_dyn.peaks_from_derivative(y_end, current.dydt())
                      : m_dyn.peaks(t_end, y_end);
+  add_to_peak_window(previous, current, t_end, p);
+}
+
+void engine::add_to_peak_window(rk& previous, rk& current, double t_end,
+                                const entry_dynamics::peak_quantities& p) {
   peak_window& w = m_window;
   if (w.count == 3) {
     for (int k = 0; k < 2; ++k) {
@@ -392,24 +435,26 @@ void engine::track_peaks(rk& previous, rk& current, double t_end, const entry_st
   // The window's first step is `previous`'s when that step ends where `current` starts.
   const bool previous_valid = previous.t() > previous.t_previous() &&
                               previous.t_previous() <= w.t[0] && previous.t() >= w.t[1];
-  const double a = previous_valid ? w.t[0] : w.t[1];
+  // Else the search stays in `current`'s step (from its start, or from the window's start when
+  // that is inside it, as for the points close_peaks_before_jump adds).
+  const double a = previous_valid ? w.t[0] : std::max(w.t[0], current.t_previous());
   // A bracket worth a search: one that may be reported (above the floor) or may beat the
   // running maximum (the search can raise the middle value by a little, never by half).
   const auto worth = [](double middle, double floor, double best) {
     return middle >= floor || 1.5 * middle > best;
   };
   if (w.load[1] > w.load[0] && w.load[1] >= w.load[2] &&
-      worth(w.load[1], k_load_floor_g, m_res.max_load.load_g)) {
-    record_peak("load_peak", true, a, w.t[2], w.load[1], previous, current, previous_valid);
+      worth(w.load[1], k_load_floor_g, max_load_g())) {
+    record_peak("load_peak", true, a, w.t[2], previous, current, previous_valid);
   }
   if (w.heat[1] > w.heat[0] && w.heat[1] >= w.heat[2] &&
-      worth(w.heat[1], k_heat_flux_floor_w_m2, m_res.max_heat_flux.heat_flux_w_m2)) {
-    record_peak("heat_flux_peak", false, a, w.t[2], w.heat[1], previous, current, previous_valid);
+      worth(w.heat[1], k_heat_flux_floor_w_m2, max_heat_flux())) {
+    record_peak("heat_flux_peak", false, a, w.t[2], previous, current, previous_valid);
   }
 }
 
-void engine::record_peak(const char* name, bool load, double a, double b, double middle,
-                         rk& previous, rk& current, bool previous_valid) {
+void engine::record_peak(const char* name, bool load, double a, double b, rk& previous, rk& current,
+                         bool previous_valid) {
   if (previous_valid && !previous.prepare_dense(rhs_from(previous.y_previous())))
     previous_valid = false;
   if (!current.prepare_dense(rhs_from(current.y_previous())))
@@ -426,17 +471,9 @@ void engine::record_peak(const char* name, bool load, double a, double b, double
   };
   // 1e-7 of the time: a flat maximum's value is then exact to ~1e-12 relative.
   const double tolerance = 1e-7 * std::max(1.0, b);
-  // A drop at the bracket's end (a step ends on an atmosphere breakpoint where the density jumps
-  // down, as at the thesis model's layer bases): the value just before it exceeds the middle's
-  // although the value at it does not. The maximum is then that value, where a search would
-  // converge after some 25 evaluations; a smooth maximum between would need a minimum after it
-  // within the same two steps, which the bracketing by step ends cannot resolve either.
-  const double just_before_end = b - tolerance;
-  const double v_before_end = just_before_end > a ? f(just_before_end) : -1.0;
+  // (No bracket spans a breakpoint's jump: close_peaks_before_jump and restart_peak_window.)
   const auto [t_peak, v_peak] =
-      v_before_end > middle
-          ? std::pair{just_before_end, v_before_end}
-          : ode::locate_maximum(f, std::max(a, previous_valid ? a : t0), b, tolerance);
+      ode::locate_maximum(f, std::max(a, previous_valid ? a : t0), b, tolerance);
   const entry_state y_peak = state_at(t_peak);
   // Floors keep the wiggles of a near-vacuum out of the event list, and a peak sitting on an
   // atmosphere breakpoint is the model's own step (the thesis's layers jump down by up to 0.55%
@@ -448,17 +485,71 @@ void engine::record_peak(const char* name, bool load, double a, double b, double
         return e.role == event_role::breakpoint && e.quantity == event_quantity::altitude &&
                std::abs(altitude - e.level) < 1.0;
       });
-  const double best = load ? m_res.max_load.load_g : m_res.max_heat_flux.heat_flux_w_m2;
-  if ((v_peak >= floor && !on_breakpoint) || v_peak > best) {
+  if (v_peak >= floor && !on_breakpoint) {
     const trajectory_sample s = sample(t_peak, y_peak);
-    if (v_peak >= floor && !on_breakpoint) {
-      m_res.events.push_back({name, s});
-      if (m_opt.record_samples)
-        m_res.samples.push_back(s);
-    }
-    if (v_peak > best)
-      (load ? m_res.max_load : m_res.max_heat_flux) = s;
+    m_res.events.push_back({name, s});
+    if (m_opt.record_samples)
+      m_res.samples.push_back(s);
+    if (v_peak > (load ? max_load_g() : max_heat_flux()))
+      load ? set_max_load(s) : set_max_heat_flux(s);
+  } else {
+    raise_maximum(load, v_peak, t_peak, y_peak);
   }
+}
+
+// At a breakpoint crossed at t the load and heat flux may jump (a thesis layer base: density
+// 0.14-0.55% lower below it), so the peaks before it are settled on its old side alone, and the
+// window starts again after it (restart_peak_window). On the crossing step's dense output, just
+// before t: that value ends the window (the bracket of a maximum in the step before), and if the
+// values fall into the jump, a point extrapolated just beyond closes the bracket of a maximum
+// inside the crossing step, which no later step end could close. The value just before the jump
+// also counts for the flight's maxima (a load rising to a base peaks there), but not as an event:
+// it is the model's step.
+void engine::close_peaks_before_jump(double t, rk& previous, rk& current) {
+  const double tolerance = 1e-7 * std::max(1.0, std::abs(t));  // record_peak's
+  const double t_before = t - tolerance;
+  if (!(t_before - tolerance > current.t_previous()))
+    return;
+  const entry_state y = current.dense(t_before);
+  const auto p = m_dyn.peaks(t_before, y);
+  add_to_peak_window(previous, current, t_before, p);
+  const auto earlier = m_dyn.peaks(t_before - tolerance, current.dense(t_before - tolerance));
+  const bool load_falls = earlier.load_g > p.load_g;
+  const bool heat_falls = earlier.heat_flux_w_m2 > p.heat_flux_w_m2;
+  if (load_falls || heat_falls) {
+    // Half the tolerance beyond, still before t: slope-extrapolated where falling, else equal.
+    const double t_after = t_before + 0.5 * tolerance;
+    add_to_peak_window(
+        previous, current, t_after,
+        {.load_g = load_falls ? 1.5 * p.load_g - 0.5 * earlier.load_g : p.load_g,
+         .heat_flux_w_m2 = heat_falls ? 1.5 * p.heat_flux_w_m2 - 0.5 * earlier.heat_flux_w_m2
+                                      : p.heat_flux_w_m2});
+  }
+  raise_maximum(true, p.load_g, t_before, y);
+  raise_maximum(false, p.heat_flux_w_m2, t_before, y);
+}
+
+// After a breakpoint the peak window starts again at the crossing (t, y), the integrator
+// restarted there: values before a jump do not compare with those after it. Kept across, the
+// step end before the jump hid a maximum inside the step after it, whenever the jump put the
+// crossing's value below it (the dispersed Freeflyer missed peaks up to 1.2% higher, 5 s after a
+// thesis layer base, in 13% of its samples). The window's first point is then one just before the
+// crossing extrapolated from the new side (the values' slope there, from an Euler step of 1e-4
+// of the next step on the restarted derivative), so that a maximum in the next step is
+// bracketed by its two ends, as anywhere else.
+void engine::restart_peak_window(double t, const entry_state& y, const rk& stepper) {
+  const auto now = m_dyn.peaks_from_derivative(y, stepper.dydt());
+  const double dt = 1e-4 * std::max(stepper.next_step_size(), 1e-6);
+  entry_state ahead;
+  for (std::size_t i = 0; i < ahead.size(); ++i)
+    ahead[i] = y[i] + dt * stepper.dydt()[i];
+  const auto next = m_dyn.peaks(t + dt, ahead);
+  m_window = {};
+  m_window.t[0] = t - dt, m_window.t[1] = t;
+  m_window.load[0] = 2.0 * now.load_g - next.load_g, m_window.load[1] = now.load_g;
+  m_window.heat[0] = 2.0 * now.heat_flux_w_m2 - next.heat_flux_w_m2;
+  m_window.heat[1] = now.heat_flux_w_m2;
+  m_window.count = 2;
 }
 
 void engine::finish(outcome o, const std::string& cause, double t, const entry_state& y) {
@@ -468,6 +559,7 @@ void engine::finish(outcome o, const std::string& cause, double t, const entry_s
   const char* name = to_string(o);
   record(name, t, y);
   m_res.final_state = m_res.events.back().state;
+  settle_maxima();
   // The peaks may sit at an end of the run.
   for (const trajectory_sample* s : {&m_res.entry, &m_res.final_state}) {
     if (s->load_g > m_res.max_load.load_g)
@@ -580,8 +672,10 @@ bool engine::deploy_due(const event_spec& e) const {
 
 void engine::deploy(std::size_t canopy, double t, const entry_state& y) {
   const parachute_settings& p = m_s.parachutes[canopy];
-  if (m_deployed.empty())
+  if (m_deployed.empty()) {
+    settle_maxima();
     m_max_load_before_deploy = m_res.max_load;
+  }
   // The canopies out so far are cut away if they are meant to be (a drogue when the main opens).
   for (std::size_t k = 0; k < m_deployed.size(); ++k) {
     const parachute_settings& earlier = m_s.parachutes[m_deployed[k]];
@@ -613,8 +707,8 @@ void engine::deploy(std::size_t canopy, double t, const entry_state& y) {
   } else {
     ev.inflated = ev.deployed;
   }
-  if (ev.peak_opening_load_g > m_res.max_load.load_g)
-    m_res.max_load = ev.deployed;
+  if (ev.peak_opening_load_g > max_load_g())
+    set_max_load(ev.deployed);
   m_res.parachutes.push_back(std::move(ev));
   // The next canopy's condition may already hold (a main's altitude passed under the drogue's
   // inflation): it opens now.
@@ -658,9 +752,9 @@ void engine::track_opening_loads(double t_from, double t_to, rk& stepper) {
       ev.peak_opening_load_g = best;
       ev.peak_opening_load_time_s = best_t;
     }
-    if (best > m_res.max_load.load_g) {
+    if (best > max_load_g()) {
       // The flight's peak: written with the other rows, so the written trajectory holds it.
-      m_res.max_load = sample(best_t, stepper.dense(best_t));
+      set_max_load(sample(best_t, stepper.dense(best_t)));
       if (m_opt.record_samples)
         m_res.samples.push_back(m_res.max_load);
     }
@@ -841,7 +935,10 @@ trajectory_result engine::run() {
       if (e.role == event_role::deploy && !deploy_due(e))
         continue;
       t_kept = hit.t;
-      track_peaks(previous, stepper, t_kept, y_hit);
+      if (e.role == event_role::breakpoint)
+        close_peaks_before_jump(t_kept, previous, stepper);
+      else
+        track_peaks(previous, stepper, t_kept, y_hit);
       emit_regular_samples(t0, t_kept, stepper);
       track_opening_loads(t0, t_kept, stepper);
       if (e.role == event_role::deploy || e.role == event_role::inflated) {
@@ -868,6 +965,8 @@ trajectory_result engine::run() {
                       e.continued ? stepper.next_step_size()
                                   : std::max({stepper.next_step_size(), proposed_before_step,
                                               proposed_before_approach}));
+        restart_peak_window(hit.t, y_hit, stepper);
+        previous = stepper;  // (no step: the step before the jump is not searched with the next)
         restarted = true;
       } else if (hit.new_sign < 0) {
         record("interface_entry", hit.t, y_hit);
