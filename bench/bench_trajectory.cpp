@@ -85,6 +85,8 @@ BENCHMARK_CAPTURE(trajectory, dopri5_thesis_default_atol, "dopri5", "thesis", ""
     ->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(trajectory, dop853_us1976_default_atol, "dop853", "us1976", "")
     ->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(trajectory, dop853_thesis_default_atol, "dop853", "thesis", "")
+    ->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(right_hand_side, thesis, "thesis");
 BENCHMARK_CAPTURE(right_hand_side, us1976, "us1976");
 BENCHMARK_CAPTURE(right_hand_side, exponential, "exponential");
