@@ -130,7 +130,8 @@ TEST(TrajectoryThesisCases, ContinuedLayersAgreeWithStoppingAtEachBase) {
 // g/s2 measured there): the engine's value must be at least theirs (less 1e-8 g for the
 // search's time tolerance) and within 1e-6 relative of it. Before the peak window restarted at each
 // base, the engine reported 3.108 g at 144.1 s (the value at the base) for sample 1,631, whose
-// trajectory reaches 3.146 g at 149.2 s, and missed such peaks in 13% of the Monte Carlo's samples.
+// trajectory reaches 3.146 g at 149.2 s; 116 of the Monte Carlo's 2,000 samples had their peak
+// load read low by more than 1e-4 (106 by more than 0.1%).
 TEST(TrajectoryThesisCases, PeaksNextToALayerBaseAreFound) {
   struct case_ {
     std::uint64_t index;

@@ -532,11 +532,11 @@ void engine::close_peaks_before_jump(double t, rk& previous, rk& current) {
 // After a breakpoint the peak window starts again at the crossing (t, y), the integrator
 // restarted there: values before a jump do not compare with those after it. Kept across, the
 // step end before the jump hid a maximum inside the step after it, whenever the jump put the
-// crossing's value below it (the dispersed Freeflyer missed peaks up to 1.2% higher, 5 s after a
-// thesis layer base, in 13% of its samples). The window's first point is then one just before the
-// crossing extrapolated from the new side (the values' slope there, from an Euler step of 1e-4
-// of the next step on the restarted derivative), so that a maximum in the next step is
-// bracketed by its two ends, as anywhere else.
+// crossing's value below it (the dispersed Freeflyer missed peaks up to 1.2% higher, a few
+// seconds from a thesis layer base, in 6% of its samples). The window's first point is then one
+// just before the crossing extrapolated from the new side (the values' slope there, from an
+// Euler step of 1e-4 of the next step on the restarted derivative), so that a maximum in the
+// next step is bracketed by its two ends, as anywhere else.
 void engine::restart_peak_window(double t, const entry_state& y, const rk& stepper) {
   const auto now = m_dyn.peaks_from_derivative(y, stepper.dydt());
   const double dt = 1e-4 * std::max(stepper.next_step_size(), 1e-6);
