@@ -627,9 +627,11 @@ engine::step_plan engine::step_limit(const rk& stepper, double t_max) const {
   // the jump in the derivative, so the closer the approach, the surer the sliver is accepted;
   // the quadratic's prediction errs by up to 3e-3 of a 7 s step low in the thesis Freeflyer,
   // where an approach that overshoots is rejected once and retried shorter. Measured over
-  // 0.5%, 0.2%, 0.1%, 0.03% and 0.01% (thesis Freeflyer, rtol = atol = 1e-8): 0.03% gave the
-  // fewest evaluations with either method (DOPRI5 1,331 -> 1,199, DOP853 1,510 -> 1,198), the
-  // 0.5% used before had a sliver rejected at 4 of 9 layer bases, each then costing 6 steps.
+  // 0.5%, 0.2%, 0.1%, 0.03% and 0.01% (thesis Freeflyer, rtol = atol = 1e-8, before its layers
+  // were continued; the approach now serves US 1976, tables and aerodynamic rows): 0.03% gave
+  // the fewest evaluations with either method (DOPRI5 1,331 -> 1,199, DOP853 1,510 -> 1,198;
+  // 1,193 and 1,137 with the step size from before the first approach restored), the 0.5% used
+  // before had a sliver rejected at 4 of 9 layer bases, each then costing 6 steps.
   constexpr double approach_short = 3e-4;
   constexpr double sliver = 0.01;  // of the step size: close enough to step across
   // A layer base the step crosses with its layer continued is aimed 1% past (of the predicted
