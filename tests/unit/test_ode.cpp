@@ -692,15 +692,20 @@ TEST(OdeEvents, BrentFindsTheMaximumOfASine) {
   // Parabolic steps converge superlinearly on a smooth maximum ([Br73] 5.4): 9 evaluations
   // measured, where golden sections alone need 1 + log(3 / 1e-10) / log(1.618) = 51.
   EXPECT_LE(calls, 12);
-  // A kinked maximum (no parabola fits): golden sections still close in, to the tolerance.
+  // Brent's stopping rule ([Br73] 5.4) leaves x within 2 tol of the maximum, tol = sqrt(eps) |x|
+  // + tolerance / 3 (locate_maximum's): 4.0e-8 at 1.3, 6.0e-8 at 2 for tolerance 1e-9.
+  const auto bound_at = [](double x) {
+    return 2.0 * (std::sqrt(std::numeric_limits<double>::epsilon()) * x + 1e-9 / 3.0);
+  };
+  // A kinked maximum (no parabola fits): golden sections still close in (measured 9.8e-9).
   const auto kink = [](double s) { return 1.0 - std::abs(s - 1.3); };
   const auto [t_kink, v_kink] = locate_maximum(kink, 0.0, 3.0, 1e-9);
-  EXPECT_NEAR(t_kink, 1.3, 1e-8);
-  EXPECT_NEAR(v_kink, 1.0, 1e-8);
-  // Rising to an end: the result tends to that end (within the tolerance and sqrt(eps) of it).
+  EXPECT_NEAR(t_kink, 1.3, bound_at(1.3));
+  EXPECT_NEAR(v_kink, 1.0, bound_at(1.3));  // slope 1
+  // Rising to an end: the result tends to that end (measured 6.0e-8 short of it).
   const auto [t_end, v_end] = locate_maximum([](double s) { return s; }, 0.0, 2.0, 1e-9);
-  EXPECT_NEAR(t_end, 2.0, 1e-7);
-  EXPECT_NEAR(v_end, 2.0, 1e-7);
+  EXPECT_NEAR(t_end, 2.0, 1.01 * bound_at(2.0));
+  EXPECT_NEAR(v_end, 2.0, 1.01 * bound_at(2.0));  // slope 1
   // On the dense output of x'' = -x, x = sin t: the step holding the maximum.
   for (rk_method m : {rk_method::dopri5, rk_method::dop853}) {
     embedded_rk<2> rk(m, {.relative = 1e-11, .absolute = 1e-11});

@@ -56,9 +56,11 @@ TEST(TrajectoryThesisCases, RunToTheLowestAltitudeWithoutFailure) {
 // Issue #4: breakpoints must not spoil step control. The thesis model's density jumps by up to
 // 0.55% at its layer bases; the Freeflyer, entering at 350,000 ft, crosses 9 of them above
 // 10,000 ft (DEN.DAT: 328,000, 295,000, 262,000, 207,000, 172,000, 154,000, 98,000, 66,000 and
-// 36,000 ft). Each costs the step aimed short of it, the sliver across it and at most one
-// rejection. The yardstick is the same run in the smooth US 1976 model (no jumps, a
-// similar profile): 193 steps and 1 rejection with DOPRI5 at rtol = atol = 1e-8. Before the
+// 36,000 ft). Approached, each costs the step aimed short of it, the sliver across it and at most
+// one rejection; with the layers continued (now), one shortened step. The bounds are the
+// approach's, which the continued run must meet too. The yardstick is the same run in the
+// US 1976 model (no jumps, a similar profile): 192 steps and 4 rejections with DOPRI5 at
+// rtol = atol = 1e-8 (193 and 1 at b886d4c). Before the
 // step size was restored after a crossing and the approach aimed short, the thesis run took
 // 263 steps with 17 rejections (commit 0830eb6); 214 with 6 with the approach 0.5% short (commit
 // b886d4c), 194 with 3 at 0.03%; 185 with 4 now that the layers are continued across the bases
@@ -154,7 +156,8 @@ TEST(TrajectoryThesisCases, PeaksNextToALayerBaseAreFound) {
     }
     EXPECT_GE(r.max_load.load_g, sampled - 1e-8);
     EXPECT_NEAR(r.max_load.load_g / sampled, 1.0, 1e-6);
-    EXPECT_GT(std::abs(r.max_load.altitude_m - 52425.6), 1.0);  // a maximum, not the base's step
+    // A maximum, not the base's step (DEN.DAT's row base at 172,000 ft).
+    EXPECT_GT(std::abs(r.max_load.altitude_m - 172000.0 * ft), 1.0);
   }
 }
 

@@ -155,7 +155,7 @@ std::optional<double> locate_root(const Dense& dense, G g, double t0, double g0,
 // The time and value of a local maximum of f on [a, b] by Brent's method [Br73] ch. 5: golden-
 // section steps [Ki53] (5.3) where a parabola through the three best points is not trusted,
 // the parabola's vertex where it is (5.4). On a smooth maximum the parabolic steps converge
-// superlinearly: about 8 evaluations where golden sections alone took 25 (the trajectory
+// superlinearly: about 9 evaluations where golden sections alone took 25 (the trajectory
 // engine's peak searches). To tolerance in time plus sqrt(machine epsilon) relative: a smooth
 // maximum's time is only determined to about that, since f differs from its maximum there by
 // rounding, and its value is exact to rounding. f should be unimodal on [a, b] (one maximum
