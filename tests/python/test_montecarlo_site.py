@@ -93,7 +93,10 @@ def test_ellipse_about_the_site_is_the_footprint_seen_from_it(run):
     site_north = r * (math.radians(SITE[0]) - lat0)
     assert got["centre_east_m"] == pytest.approx(-site_east, rel=1e-9, abs=1e-6)
     assert got["centre_north_m"] == pytest.approx(-site_north, rel=1e-9, abs=1e-6)
-    assert got["centre_distance_m"] == pytest.approx(math.hypot(site_east, site_north), rel=1e-9)
+    # The centre's distance on the great circle (the haversine formula on the same sphere).
+    lat1 = math.radians(SITE[0])
+    h = math.sin((lat1 - lat0) / 2) ** 2 + math.cos(lat0) * math.cos(lat1) * math.sin(dlon / 2) ** 2
+    assert got["centre_distance_m"] == pytest.approx(2 * r * math.asin(math.sqrt(h)), rel=1e-9)
     # The site's Mahalanobis distance by numpy's covariance of the landings (east, north in m).
     c = np.cov(east * 1e3, north * 1e3, ddof=1)
     d = np.array([site_east, site_north])

@@ -730,12 +730,17 @@ TEST(MonteCarloSite, EllipseAboutTheSite) {
   // A site 15 km from the centre along the major axis (half the semi-axis: 1.5 sigma), placed by
   // the footprint's projection (east = R cos(lat0) dlon, north = R dlat).
   const double east = 15e3 * std::cos(e.angle_rad), north = 15e3 * std::sin(e.angle_rad);
-  const ellipse_about_site a =
-      about_site(e, e.mean_latitude_rad + north / r,
-                 e.mean_longitude_rad + east / (r * std::cos(e.mean_latitude_rad)));
+  const double site_lat = e.mean_latitude_rad + north / r;
+  const double site_lon = e.mean_longitude_rad + east / (r * std::cos(e.mean_latitude_rad));
+  const ellipse_about_site a = about_site(e, site_lat, site_lon);
   EXPECT_NEAR(a.centre_east_m, -east, 1e-6);
   EXPECT_NEAR(a.centre_north_m, -north, 1e-6);
-  EXPECT_NEAR(a.centre_distance_m, 15e3, 1e-6);
+  // The centre's distance is the great circle's (the haversine formula), 7.1 m short of the
+  // projection's 15 km here: the east offset is measured on the mean's parallel.
+  const double h = std::pow(std::sin((site_lat - e.mean_latitude_rad) / 2.0), 2) +
+                   std::cos(site_lat) * std::cos(e.mean_latitude_rad) *
+                       std::pow(std::sin((site_lon - e.mean_longitude_rad) / 2.0), 2);
+  EXPECT_NEAR(a.centre_distance_m, 2.0 * r * std::asin(std::sqrt(h)), 1e-6);
   EXPECT_NEAR(a.site_sigma, 1.5, 1e-9);
   EXPECT_TRUE(a.site_inside);
   // 8 km along the minor axis: 2.4 sigma, inside; 12 km: 3.6 sigma, outside.
@@ -752,6 +757,16 @@ TEST(MonteCarloSite, EllipseAboutTheSite) {
   e.mean_longitude_rad = 179.9 * units::deg;
   const ellipse_about_site w = about_site(e, e.mean_latitude_rad, -179.9 * units::deg);
   EXPECT_NEAR(w.centre_east_m, -r * std::cos(e.mean_latitude_rad) * 0.2 * units::deg, 1e-6);
+  // A far site: the centre's distance is the great circle's, not the projection's. On the
+  // parallel 60 N, 90 deg of longitude east of the mean: the projection's east offset is
+  // R cos(60 deg) pi/2 = 5,009,377 m; the central angle is acos(sin^2 60 + cos^2 60 cos 90) =
+  // acos(3/4) (the spherical law of cosines), 4,609,698 m.
+  e.mean_latitude_rad = 60.0 * units::deg;
+  e.mean_longitude_rad = 10.0 * units::deg;
+  const ellipse_about_site far = about_site(e, 60.0 * units::deg, 100.0 * units::deg);
+  EXPECT_NEAR(far.centre_east_m, -r * 0.5 * std::numbers::pi / 2.0, 1e-6);
+  EXPECT_NEAR(far.centre_north_m, 0.0, 1e-9);
+  EXPECT_NEAR(far.centre_distance_m, r * std::acos(0.75), 1e-6);
 }
 
 }  // namespace

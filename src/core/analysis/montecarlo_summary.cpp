@@ -5,6 +5,9 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "core/entry/vec3.hpp"
+#include "core/orbit/targeting.hpp"
+
 namespace reentry::analysis {
 
 const char* to_string(summary_quantity q) {
@@ -105,7 +108,16 @@ ellipse_about_site about_site(const footprint_ellipse& e, double site_latitude_r
   ellipse_about_site out;
   out.centre_east_m = -site_east;
   out.centre_north_m = -site_north;
-  out.centre_distance_m = std::hypot(site_east, site_north);
+  // The distance itself along the great circle: the projection's east offset runs along the
+  // mean's parallel, longer for a far site (90 deg of longitude at 60 N: 5009 km on the parallel,
+  // 4610 km on the great circle).
+  const auto direction = [](double latitude, double longitude) {
+    return vec3{std::cos(latitude) * std::cos(longitude), std::cos(latitude) * std::sin(longitude),
+                std::sin(latitude)};
+  };
+  out.centre_distance_m =
+      targeting::great_circle_m(direction(e.mean_latitude_rad, e.mean_longitude_rad),
+                                direction(site_latitude_rad, site_longitude_rad), e.radius_m);
   // The site on the ellipse's axes, in units of the semi-axes (k sigma each).
   const double u = site_east * std::cos(e.angle_rad) + site_north * std::sin(e.angle_rad);
   const double v = -site_east * std::sin(e.angle_rad) + site_north * std::cos(e.angle_rad);

@@ -96,12 +96,13 @@ class summary_accumulator {
 
 // The k-sigma landing ellipse seen from a site (montecarlo --site): the site projected as the
 // landing points are (east and north about their mean on the footprint's sphere, the longitude
-// taken within 180 deg of the mean's), the ellipse's centre from the site, and the site's
-// distance from the centre in sigmas (the Mahalanobis distance of the covariance).
+// taken within 180 deg of the mean's), the ellipse's centre from the site, its great-circle
+// distance, and the site's distance from the centre in sigmas (the Mahalanobis distance of the
+// covariance).
 struct ellipse_about_site {
   double centre_north_m = 0.0;  // the ellipse's centre north of the site
   double centre_east_m = 0.0;   // and east of it
-  double centre_distance_m = 0.0;
+  double centre_distance_m = 0.0;  // on the great circle, not the projection's hypot
   double site_sigma = 0.0;  // k sqrt(u^2 / a^2 + v^2 / b^2) on the axes: <= k inside
   bool site_inside = false;
 };
