@@ -100,10 +100,10 @@ class summary_accumulator {
 // distance, and the site's distance from the centre in sigmas (the Mahalanobis distance of the
 // covariance).
 struct ellipse_about_site {
-  double centre_north_m = 0.0;  // the ellipse's centre north of the site
-  double centre_east_m = 0.0;   // and east of it
+  double centre_north_m = 0.0;     // the ellipse's centre north of the site
+  double centre_east_m = 0.0;      // and east of it
   double centre_distance_m = 0.0;  // on the great circle, not the projection's hypot
-  double site_sigma = 0.0;  // k sqrt(u^2 / a^2 + v^2 / b^2) on the axes: <= k inside
+  double site_sigma = 0.0;         // k sqrt(u^2 / a^2 + v^2 / b^2) on the axes: <= k inside
   bool site_inside = false;
 };
 ellipse_about_site about_site(const footprint_ellipse& e, double site_latitude_rad,
