@@ -13,7 +13,8 @@
 namespace reentry::io {
 
 // The kinds of dimensional output that change with --units. Angles (deg), times (s), loads (g)
-// and Mach numbers are the same in both.
+// and Mach numbers are the same in both. (Masses are lbm, not the slug of the thesis's densities:
+// a propellant's mass is given in pounds.)
 enum class output_quantity {
   length,     // altitudes and short distances: m / ft
   distance,   // long distances (downrange, crossrange, footprint axes): m / nmi
@@ -24,6 +25,9 @@ enum class output_quantity {
   heat_flux,  // W/m2 / BTU/(ft2 s)
   heat_load,  // J/m2 / BTU/ft2
   energy,     // J / ft lbf
+  force,      // N / lbf
+  mass,       // kg / lbm
+  mass_flow,  // kg/s / lbm/s
 };
 
 struct output_unit {
@@ -64,6 +68,12 @@ constexpr output_unit english_unit(output_quantity q) {
       return {"btu_ft2", "BTU/ft2", output_sizes::btu_per_ft2};
     case output_quantity::energy:
       return {"ft_lbf", "ft lbf", output_sizes::ft_lbf};
+    case output_quantity::force:
+      return {"lbf", "lbf", units::lbf};
+    case output_quantity::mass:
+      return {"lbm", "lbm", units::lbm};
+    case output_quantity::mass_flow:
+      return {"lbm_s", "lbm/s", units::lbm};
   }
   return {"", "", 1.0};
 }
@@ -87,6 +97,12 @@ constexpr output_unit si_unit(output_quantity q) {
       return {"j_m2", "J/m2", 1.0};
     case output_quantity::energy:
       return {"j", "J", 1.0};
+    case output_quantity::force:
+      return {"n", "N", 1.0};
+    case output_quantity::mass:
+      return {"kg", "kg", 1.0};
+    case output_quantity::mass_flow:
+      return {"kg_s", "kg/s", 1.0};
   }
   return {"", "", 1.0};
 }

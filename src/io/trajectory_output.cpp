@@ -309,13 +309,15 @@ std::string summary_text(const trajectory_result& r, const scenario& s, bool eng
     if (const auto& f = b->finite) {
       const double half = 0.5 * f->plan.duration_s;
       out += fmt::format(
-          "  finite burn        thrust {:.6g} N, specific impulse {:.6g} s: {:.3f} s, from "
+          "  finite burn        thrust {:.6g} {}, specific impulse {:.6g} s: {:.3f} s, from "
           "t = {:.3f} s to {:.3f} s about its time\n"
-          "                     propellant {:.3f} kg ({:.3f} kg at its start, {:.3f} kg after "
-          "it, {:.6g} kg/s)\n",
-          f->thrust_n, f->specific_impulse_s, f->plan.duration_s, -half, half,
-          f->plan.propellant_mass_kg, f->plan.initial_mass_kg, f->plan.final_mass_kg,
-          f->plan.mass_flow_kg_s);
+          "                     propellant {:.3f} {} ({:.3f} {} at its start, {:.3f} {} after "
+          "it, {:.6g} {})\n",
+          u.value(Q::force, f->thrust_n), u.unit(Q::force).text, f->specific_impulse_s,
+          f->plan.duration_s, -half, half, u.value(Q::mass, f->plan.propellant_mass_kg),
+          u.unit(Q::mass).text, u.value(Q::mass, f->plan.initial_mass_kg), u.unit(Q::mass).text,
+          u.value(Q::mass, f->plan.final_mass_kg), u.unit(Q::mass).text,
+          u.value(Q::mass_flow, f->plan.mass_flow_kg_s), u.unit(Q::mass_flow).text);
     }
     if (r.interface_time_s) {
       out += fmt::format("  entry interface    {:.2f} s after the burn ({})\n", *r.interface_time_s,

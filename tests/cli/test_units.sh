@@ -285,4 +285,32 @@ for line, j in zip(lines[2:4], rows):
     assert abs(float(c[11]) - j["semi_major_axis_m"] / nmi) <= 0.0005 + 1e-9, (c[11], j)
 PY
 
+# --- a finite burn's thrust and propellant: lbf, lbm and lbm/s (1 lbm = 0.45359237 kg exactly,
+# B.8); the JSON's propellant and duration over the unit's size, to the digits printed (3
+# decimals; the thrust and the flow to 6 significant digits: 5e-6 relative). -----------------
+soyuz=$source_dir/examples/iss-soyuz-ballistic.toml
+finite=(--set "burn.thrust=2.95 kN" --set "burn.specific_impulse=302 s")
+"$reentry" run "$soyuz" "${finite[@]}" --json >"$work/finite.json"
+"$reentry" run "$soyuz" "${finite[@]}" --units english >"$work/finite_en.txt"
+LBM=0.45359237 "$py" - "$work/finite.json" "$work/finite_en.txt" <<'PY'
+import json, os, re, sys
+lbf, lbm = float(os.environ["LBF"]), float(os.environ["LBM"])
+j = json.load(open(sys.argv[1]))
+text = open(sys.argv[2]).read()
+m = re.search(r"finite burn +thrust (\S+) lbf, specific impulse 302 s: (\S+) s,", text)
+assert m, text
+assert abs(float(m.group(1)) - 2950.0 / lbf) <= 5e-6 * 2950.0 / lbf, m.group(1)
+assert abs(float(m.group(2)) - j["burn_duration_s"]) <= 0.0005 + 1e-9, m.group(2)
+m = re.search(r"propellant (\S+) lbm \((\S+) lbm at its start, (\S+) lbm after it, (\S+) lbm/s\)",
+              text)
+assert m, text
+propellant = j["propellant_mass_kg"] / lbm
+assert abs(float(m.group(1)) - propellant) <= 0.0005 + 1e-9, (m.group(1), propellant)
+# The start is the mass after it plus the propellant; the flow the propellant over the duration.
+assert abs(float(m.group(2)) - float(m.group(3)) - propellant) <= 0.0015, m.groups()
+flow = propellant / j["burn_duration_s"]
+assert abs(float(m.group(4)) - flow) <= 5e-6 * flow, (m.group(4), flow)
+assert " kg" not in text and " N," not in text, text
+PY
+
 echo "test_units: OK"

@@ -27,6 +27,11 @@ TEST(OutputUnits, EnglishSizesAreNistSp811s) {
   EXPECT_NEAR(en.unit(Q::heat_flux).size, 1.135653e4, 0.5e-6 * 1.135653e4);
   EXPECT_NEAR(en.unit(Q::heat_load).size, 1.135653e4, 0.5e-6 * 1.135653e4);
   EXPECT_NEAR(en.unit(Q::energy).size, 1.355818, 0.5e-6 * 1.355818);
+  // B.8's "pound-force" 4.448 222 E+00 N and "pound (avoirdupois)" 4.535 924 E-01 kg (the
+  // exact 0.45359237 kg of the 1959 agreement); lbm/s the same size in kg/s.
+  EXPECT_NEAR(en.unit(Q::force).size, 4.448222, 0.5e-6 * 4.448222);
+  EXPECT_EQ(en.unit(Q::mass).size, 0.45359237);
+  EXPECT_EQ(en.unit(Q::mass_flow).size, 0.45359237);
   // BTU_IT = 1055.05585262 J exactly: over 0.3048^2 m2 = 0.09290304 m2.
   EXPECT_DOUBLE_EQ(en.unit(Q::heat_flux).size, 1055.05585262 / 0.09290304);
 }
@@ -39,7 +44,8 @@ TEST(OutputUnits, EnglishSizesEqualTheInputParsers) {
     const char* expression;
   } cases[] = {{Q::length, "ft"},        {Q::distance, "nmi"},     {Q::speed, "ft/s"},
                {Q::density, "slug/ft3"}, {Q::pressure, "lbf/ft2"}, {Q::area, "ft2"},
-               {Q::energy, "ft lbf"}};
+               {Q::energy, "ft lbf"},    {Q::force, "lbf"},        {Q::mass, "lbm"},
+               {Q::mass_flow, "lbm/s"}};
   for (const auto& c : cases) {
     SCOPED_TRACE(c.expression);
     EXPECT_DOUBLE_EQ(en.unit(c.q).size, parse_unit(c.expression).value_si);
