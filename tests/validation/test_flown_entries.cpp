@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "core/atmosphere/atmosphere.hpp"
+#include "core/atmosphere/table_atmosphere.hpp"
 #include "core/entry/trajectory.hpp"
 #include "core/scenario/models.hpp"
 #include "io/scenario_file.hpp"
@@ -336,6 +337,55 @@ TEST(LoadPeaks, OnlyPeaksThatStandOutAreListed) {
     EXPECT_EQ(peaks[0]->state.time_s, r.max_load.time_s);
     EXPECT_NEAR(r.max_load.load_g, 0.016, 0.001);
   }
+}
+
+// A peak on a kink of the atmosphere is the flight's, and listed. A steep, dense probe (1500 kg,
+// CD A = 3 m2: 500 kg/m2, 7.5 km/s at -30 deg, no rotation) in a table atmosphere exponential
+// (H = 7 km) down to 40 km and constant below it: its deceleration would peak near 25 km in the
+// exponential air (Allen and Eggers: where rho = beta sin|gamma| / H = 0.036 kg/m3), so at 40 km
+// the load and the heat flux still rise; below 40 km the density is constant and the speed falls,
+// so both fall (the ballistic load is rho v^2 CD A / (2 m g0), the Sutton-Graves flux
+// sqrt(rho) v^3). The maxima are at 40 km, where the density only kinks: each gets its event
+// (the run reported a 21.27 g maximum at 40 km and no load_peak). At a thesis layer base, where
+// the density jumps, a peak is the model's step and is not listed (the Freeflyer above).
+TEST(LoadPeaks, APeakOnAKinkOfTheAtmosphereIsListed) {
+  scenario s = example("ballistic-capsule", {{"planet.rotation", "false"},
+                                             {"entry.flight_path_angle", "-30 deg"},
+                                             {"vehicle.mass", "1500 kg"},
+                                             {"vehicle.nose_radius", "0.5 m"},
+                                             {"aerodynamics.drag_coefficient", "1.0"},
+                                             {"stop.altitude", "20 km"},
+                                             {"output.step", "0.01 s"}});
+  const double below = 1.225 * std::exp(-40.0 / 7.0);
+  std::vector<double> altitude_m, density;
+  for (double km : {0.0, 40.0, 60.0, 80.0, 100.0, 120.0, 140.0}) {
+    altitude_m.push_back(km * 1e3);
+    density.push_back(1.225 * std::exp(-std::max(km, 40.0) / 7.0));
+  }
+  s.atmosphere.model = atmosphere_kind::table;
+  s.atmosphere.table = std::make_shared<table_atmosphere>(altitude_m, density);
+  const auto r = run_trajectory(s);
+  ASSERT_EQ(r.end, outcome::stop_altitude);
+  const auto listed_at_40_km = [&](const char* name, double trajectory_sample::*value,
+                                   const trajectory_sample& maximum) {
+    SCOPED_TRACE(name);
+    const auto it = std::find_if(r.events.begin(), r.events.end(), [&](const auto& e) {
+      return e.name == name && std::abs(e.state.altitude_m - 40e3) < 1e-3;
+    });
+    ASSERT_NE(it, r.events.end());
+    EXPECT_EQ(it->state.*value, maximum.*value);
+    // No row of the 0.01 s grid is higher (an independent look at the same flight).
+    for (const trajectory_sample& row : r.samples)
+      EXPECT_LE(row.*value, maximum.*value) << row.time_s;
+  };
+  listed_at_40_km("load_peak", &trajectory_sample::load_g, r.max_load);
+  listed_at_40_km("heat_flux_peak", &trajectory_sample::heat_flux_w_m2, r.max_heat_flux);
+  // The load there is the drag's at the table's density (the event's own speed; 1e-9 covers
+  // the rounding of the speed and the interpolated density).
+  const double g0 = s.planet.constants.standard_gravity_m_s2;
+  const double v = r.max_load.velocity_m_s;
+  EXPECT_NEAR(r.max_load.load_g, below * v * v * 1.0 * 3.0 / (2.0 * 1500.0 * g0),
+              1e-9 * r.max_load.load_g);
 }
 
 // heat_flux_peak events follow the same rule, with a floor of 10 kW/m2 (ten times the 1 kW/m2

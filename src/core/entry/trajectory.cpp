@@ -72,6 +72,9 @@ struct event_spec {
   // A layer base the right-hand side steps across with the layer it starts in continued
   // (atmosphere_model::continues_layers): no approach, the crossing is located and restarted at.
   bool continued = false;
+  // A breakpoint where the density or the coefficients jump (a thesis layer base, a row of a
+  // step_above table) rather than kink: a peak on it is the model's step, not the flight's.
+  bool jump = false;
 };
 
 // The right-hand side for a step: with the atmosphere layer the step starts in continued
@@ -146,8 +149,10 @@ class engine {
                    bool previous_valid);
   void add_to_peak_window(rk& previous, rk& current, double t_end,
                           const entry_dynamics::peak_quantities& p);
+  void keep_peak(const char* name, bool load, double t, const entry_state& y, double value,
+                 bool on_jump);
   void close_peaks_before_jump(double t, rk& previous, rk& current);
-  void restart_peak_window(double t, const entry_state& y, const rk& stepper);
+  void restart_peak_window(double t, const entry_state& y, const rk& stepper, bool jump);
   void finish(outcome o, const std::string& cause, double t, const entry_state& y);
   bool coast_to_next_entry(double& t, entry_state& y);
   struct step_plan {
@@ -415,16 +420,22 @@ void engine::build_events() {
                           .direction = crossing_direction::any,
                           .role = event_role::breakpoint,
                           .name = "atmosphere_breakpoint",
-                          .continued = continued});
+                          .continued = continued,
+                          .jump = continued});
     }
   }
   if (m_dyn.aero().is_table()) {
     const event_quantity q = m_dyn.aero().key() == aero_key::altitude ? event_quantity::altitude
                              : m_dyn.aero().key() == aero_key::mach   ? event_quantity::mach
                                                                       : event_quantity::time;
+    const bool steps = m_dyn.aero().table().interpolation == aero_interpolation::step_above;
     for (double b : m_dyn.aero().breakpoints()) {
-      m_events.push_back(
-          {q, b, crossing_direction::any, event_role::breakpoint, "aerodynamic_breakpoint"});
+      m_events.push_back({.quantity = q,
+                          .level = b,
+                          .direction = crossing_direction::any,
+                          .role = event_role::breakpoint,
+                          .name = "aerodynamic_breakpoint",
+                          .jump = steps});
     }
   }
   for (std::size_t i = 0; i < (m_opt.lean ? 0 : m_s.parachutes.size()); ++i) {
@@ -708,25 +719,33 @@ void engine::record_peak(const char* name, bool load, double a, double b, rk& pr
   const auto [t_peak, v_peak] =
       ode::locate_maximum(f, std::max(a, previous_valid ? a : t0), b, tolerance);
   const entry_state y_peak = state_at(t_peak);
-  // Floors keep the wiggles of a near-vacuum out of the event list, and a peak sitting on an
-  // atmosphere breakpoint is the model's own step (the thesis's layers jump down by up to 0.55%
-  // at their bases), not a feature of the flight; the running maxima still see every peak.
-  const double floor = load ? k_load_floor_g : k_heat_flux_floor_w_m2;
+  // A peak sitting on a layer base where the density jumps is the model's own step (the thesis's
+  // layers jump down by up to 0.55% at their bases), not a feature of the flight. (At a kink, a
+  // base of US 1976 or a table's row, the value is continuous and a peak there is the flight's:
+  // restart_peak_window keeps it.)
   const double altitude = m_dyn.altitude(y_peak);
-  const bool on_breakpoint =
-      std::any_of(m_events.begin(), m_events.end(), [&](const event_spec& e) {
-        return e.role == event_role::breakpoint && e.quantity == event_quantity::altitude &&
-               std::abs(altitude - e.level) < 1.0;
-      });
-  if (v_peak >= floor && !on_breakpoint) {
-    const trajectory_sample s = sample(t_peak, y_peak);
+  const bool on_jump = std::any_of(m_events.begin(), m_events.end(), [&](const event_spec& e) {
+    return e.role == event_role::breakpoint && e.jump && e.quantity == event_quantity::altitude &&
+           std::abs(altitude - e.level) < 1.0;
+  });
+  keep_peak(name, load, t_peak, y_peak, v_peak, on_jump);
+}
+
+// A peak found: an event (and a row) when above the floor and not on a jump, which keep the
+// wiggles of a near-vacuum and the model's steps out of the event list; the running maxima see
+// every peak either way.
+void engine::keep_peak(const char* name, bool load, double t, const entry_state& y, double value,
+                       bool on_jump) {
+  const double floor = load ? k_load_floor_g : k_heat_flux_floor_w_m2;
+  if (value >= floor && !on_jump) {
+    const trajectory_sample s = sample(t, y);
     m_res.events.push_back({name, s});
     push_sample(s);
-    if (v_peak > (load ? max_load_g() : max_heat_flux()))
+    if (value > (load ? max_load_g() : max_heat_flux()))
       load ? set_max_load(s) : set_max_heat_flux(s);
     new_peak(load ? m_load_peaks : m_heat_peaks, s);
   } else {
-    raise_maximum(load, v_peak, t_peak, y_peak);
+    raise_maximum(load, value, t, y);
   }
 }
 
@@ -782,13 +801,24 @@ void engine::close_peaks_before_jump(double t, rk& previous, rk& current) {
 // just before the crossing extrapolated from the new side (the values' slope there, from an
 // Euler step of 1e-4 of the next step on the restarted derivative), so that a maximum in the
 // next step is bracketed by its two ends, as anywhere else.
-void engine::restart_peak_window(double t, const entry_state& y, const rk& stepper) {
+void engine::restart_peak_window(double t, const entry_state& y, const rk& stepper, bool jump) {
   const auto now = m_dyn.peaks_from_derivative(y, stepper.dydt());
   const double dt = 1e-4 * std::max(stepper.next_step_size(), 1e-6);
   entry_state ahead;
   for (std::size_t i = 0; i < ahead.size(); ++i)
     ahead[i] = y[i] + dt * stepper.dydt()[i];
   const auto next = m_dyn.peaks(t + dt, ahead);
+  // At a kink (no jump: a US 1976 layer base, a table's row) a value rising into the breakpoint
+  // and falling after it peaks there, and neither side's window brackets it: it is kept here.
+  // (A steep probe in a table atmosphere constant below 40 km reported its 21.3 g maximum at
+  // 40 km with no load_peak event.)
+  if (!jump && !m_opt.lean && m_window.count >= 1) {
+    const int last = m_window.count - 1;
+    if (now.load_g > m_window.load[last] && now.load_g > next.load_g)
+      keep_peak("load_peak", true, t, y, now.load_g, false);
+    if (now.heat_flux_w_m2 > m_window.heat[last] && now.heat_flux_w_m2 > next.heat_flux_w_m2)
+      keep_peak("heat_flux_peak", false, t, y, now.heat_flux_w_m2, false);
+  }
   m_window = {};
   m_window.t[0] = t - dt, m_window.t[1] = t;
   m_window.load[0] = 2.0 * now.load_g - next.load_g, m_window.load[1] = now.load_g;
@@ -1531,7 +1561,7 @@ trajectory_result engine::run() {
                       e.continued ? stepper.next_step_size()
                                   : std::max({stepper.next_step_size(), proposed_before_step,
                                               proposed_before_approach}));
-        restart_peak_window(hit.t, y_hit, stepper);
+        restart_peak_window(hit.t, y_hit, stepper, e.jump);
         previous.assign_last_step(stepper);  // (no step: the step before the jump is not searched)
         restarted = true;
       } else if (hit.new_sign < 0) {
