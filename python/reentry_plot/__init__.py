@@ -8,6 +8,7 @@ python3-matplotlib), for `reentry plot`, `reentry run --plot`, `reentry compare`
     python3 -m reentry_plot report --csv RESULT.csv --summary SUMMARY.json [--meta META.json] -o report.html
     python3 -m reentry_plot montecarlo-report --csv SAMPLES.csv --summary SUMMARY.json [--meta META.json] -o report.html
     python3 -m reentry_plot sweep-report --summary SWEEP.json [--meta META.json] -o report.html
+    python3 -m reentry_plot corridor-report --summary CORRIDOR.json [--meta META.json] -o report.html
 """
 
 import base64
@@ -1002,4 +1003,4 @@ def _png_data_uri(fig):
 
 
 # The report pages (reentry report, reentry montecarlo --report): python/reentry_plot/report_page.py.
-from .report_page import montecarlo_report, number_text, report, sweep_report  # noqa: E402,F401
+from .report_page import corridor_report, montecarlo_report, number_text, report, sweep_report  # noqa: E402,F401

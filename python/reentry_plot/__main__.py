@@ -4,7 +4,7 @@ import argparse
 import json
 import sys
 
-from . import PlotError, compare, montecarlo_report, plot, report, sweep_report
+from . import PlotError, compare, corridor_report, montecarlo_report, plot, report, sweep_report
 
 
 def main(argv=None):
@@ -41,6 +41,11 @@ def main(argv=None):
     w.add_argument("--meta")
     w.add_argument("-o", "--out", required=True)
     w.add_argument("--title")
+    k = sub.add_parser("corridor-report", help="a corridor's self-contained HTML page")
+    k.add_argument("--summary", required=True)
+    k.add_argument("--meta")
+    k.add_argument("-o", "--out", required=True)
+    k.add_argument("--title")
     args = p.parse_args(argv)
     try:
         if args.command == "plot":
@@ -67,6 +72,8 @@ def main(argv=None):
                       file=text)
                 if args.out and args.out != "-":
                     print(f"  figure: {args.out}", file=text)
+        elif args.command == "corridor-report":
+            corridor_report(args.summary, args.out, args.meta, args.title)
         elif args.command == "sweep-report":
             sweep_report(args.summary, args.out, args.meta, args.title)
         elif args.command == "montecarlo-report":

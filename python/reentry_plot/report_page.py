@@ -896,3 +896,162 @@ def sweep_report(summary_path, out, meta_path=None, title=None):
 {_FOOTER.replace("reentry report", "reentry sweep --report")}"""
     _write(out, _page(title, body))
     return len(figures)
+
+
+# ---------------------------------------------------------------------------------------------
+# A corridor's page
+
+_CORRIDOR_RESULTS = [("judged_load_g", "peak load (judged)", "load", "max_load_g"),
+                     ("max_heat_flux_w_m2", "peak heat flux", "heat_flux", "max_heat_flux_w_m2"),
+                     ("heat_load_j_m2", "heat load", "heat_load", "max_heat_load_j_m2")]
+
+_CORRIDOR_REASONS = {"skip_out": "a skip-out (not captured)", "max_load": "the load limit",
+                     "max_heat_flux": "the heat-flux limit", "max_heat_load": "the heat-load limit",
+                     "invalid": "a value the scenario cannot be built at",
+                     "within": "the end of the search range"}
+
+
+def _corridor_words(c, units):
+    """The corridor in one sentence (or why there is none), and its CSS class."""
+    key, unit = c["key"], c["unit"]
+    if c.get("empty"):
+        words = f"The corridor of {key} is empty: no scanned value meets every limit."
+        closest = c.get("closest")
+        if closest:
+            words += (f" The closest approach is {number_text(closest['value'])} {unit} "
+                      f"({closest.get('verdict')}).")
+        return "verdict-not-met", words
+    words = (f"{key} from {number_text(c['lower'])} to {number_text(c['upper'])} {unit} "
+             f"(width {number_text(c['width'])} {unit}) is captured and within every limit; "
+             f"the lower bound is set by {_CORRIDOR_REASONS.get(c['lower_reason'], c['lower_reason'])}, "
+             f"the upper by {_CORRIDOR_REASONS.get(c['upper_reason'], c['upper_reason'])}.")
+    if c.get("intervals", 1) > 1:
+        words += (f" The scan found {c['intervals']} separate inside intervals (the limits are not "
+                  "monotone over the range): this is the longest.")
+    return "verdict-met", words
+
+
+def _corridor_point_cells(p, units, scales):
+    inside = p.get("verdict") == "inside"
+    cls = "verdict-met" if inside else "verdict-not-met"
+    verdict = "inside" if inside else f"outside: {p.get('verdict')}"
+    cells = f"<td>{_e(p.get('outcome', ''))}</td><td class=\"{cls}\">{_e(verdict)}</td>"
+    if p.get("verdict") == "invalid":
+        return cells + f'<td colspan="{len(_CORRIDOR_RESULTS) + 1}">{_e(p.get("message") or "")}</td>'
+    cells += "".join(f'<td class="num">{_e(units.text(kind, p.get(key), scales[key]))}</td>'
+                     for key, _, kind, _ in _CORRIDOR_RESULTS)
+    return cells + f"<td>{_e(p.get('load_phase') or '')}</td>"
+
+
+def corridor_report(summary_path, out, meta_path=None, title=None):
+    """A corridor's page: provenance, the search and its limits, the corridor in words, its bounds
+    (the runs just inside and just outside each), every scanned value, and the results against
+    the key with the limits and the corridor drawn."""
+    c, meta, units = _summary_and_meta(summary_path, meta_path)
+    key, unit = c["key"], c["unit"]
+    title = title or c.get("scenario") or meta.get("scenario_file") or "Corridor"
+    scan = sorted(c.get("scan", []), key=lambda p: p["value"])
+    bounds = []
+    for side in ("lower", "upper"):
+        b = c.get(f"{side}_bound")
+        if b:
+            bounds += [(side, b["inside"]), (f"{side}, just outside", b["outside"])]
+    points = scan + [p for _, p in bounds]
+    scales = {k: max([abs(units.value(kind, p[k])) for p in points if p.get(k) is not None]
+                     or [0.0]) or None for k, _, kind, _ in _CORRIDOR_RESULTS}
+    limits = c.get("limits", {})
+
+    cls, words = _corridor_words(c, units)
+    head = (f"<tr><th>{_e(key)} [{_e(unit)}]</th><th>outcome</th><th>verdict</th>" +
+            "".join(f"<th>{_e(label)} [{_e(units.unit(kind))}]</th>"
+                    for _, label, kind, _ in _CORRIDOR_RESULTS) + "<th>load phase</th></tr>")
+    bound_rows = "\n".join(
+        f'<tr data-key="{_e(name.replace(", just outside", "-outside"))}"><th>{_e(name)}</th>'
+        f'<td class="num">{_e(number_text(p["value"]))}</td>{_corridor_point_cells(p, units, scales)}</tr>'
+        for name, p in bounds)
+    bounds_table = (f'<table id="bounds">\n<tr><th>bound</th>{head[4:]}\n{bound_rows}\n</table>'
+                    if bounds else "")
+    scan_rows = "\n".join(
+        f'<tr data-key="scan-{i}"><td class="num">{_e(number_text(p["value"]))}</td>'
+        f"{_corridor_point_cells(p, units, scales)}</tr>" for i, p in enumerate(scan))
+    scan_table = f'<table id="scan">\n{head}\n{scan_rows}\n</table>'
+
+    limit_rows = [("captured", "no skip-out", "")]
+    if limits.get("max_load_g") is not None:
+        phase = "the entry alone" if c.get("phase") == "entry" else \
+            "the entry, each parachute opening and the touchdown"
+        limit_rows.append(("peak load", f"<= {number_text(limits['max_load_g'])} g",
+                           f"{phase} (from {c.get('max_load_from') or 'the scenario'})"))
+    if limits.get("max_heat_flux_w_m2") is not None:
+        limit_rows.append(("peak heat flux", f"<= {units.text('heat_flux', limits['max_heat_flux_w_m2'])} "
+                           f"{units.unit('heat_flux')}", ""))
+    if limits.get("max_heat_load_j_m2") is not None:
+        limit_rows.append(("heat load", f"<= {units.text('heat_load', limits['max_heat_load_j_m2'])} "
+                           f"{units.unit('heat_load')}", ""))
+    within = c.get("within") or [None, None]
+    search_rows = [("key", key, ""), ("unit", unit, "the results' unit for the key"),
+                   ("search range", f"{number_text(within[0])} to {number_text(within[1])} {unit}", ""),
+                   ("coarse scan", f"{c.get('scan_points')} points", ""),
+                   ("bisection tolerance", f"{number_text(c.get('tolerance'))} {unit}", ""),
+                   ("runs", str(c.get("runs")), "")] + limit_rows
+    search_table = '<table id="search">\n' + "\n".join(
+        f'<tr data-key="{_e(n)}"><th>{_e(n)}</th><td>{_e(v)}</td><td>{_e(note)}</td></tr>'
+        for n, v, note in search_rows) + "\n</table>"
+
+    figures = []
+    for k, label, kind, limit_key in _CORRIDOR_RESULTS:
+        data = [p for p in scan if p.get(k) is not None]
+        if not data:
+            continue
+        limit = limits.get(limit_key)
+
+        def draw(ax, k=k, label=label, kind=kind, data=data, limit=limit):
+            if not c.get("empty"):
+                ax.axvspan(c["lower"], c["upper"], color="C2", alpha=0.15, label="corridor")
+            for inside, colour, name in ((True, "C0", "inside"), (False, "C3", "outside")):
+                sel = [p for p in data if (p.get("verdict") == "inside") == inside]
+                if sel:
+                    ax.plot([p["value"] for p in sel], [units.value(kind, p[k]) for p in sel],
+                            "o", ms=4, color=colour, label=f"scanned, {name}")
+            ax.plot([p["value"] for p in data], [units.value(kind, p[k]) for p in data], "-",
+                    color="0.6", lw=0.8, zorder=0)
+            for _, p in bounds:
+                if p.get(k) is not None:
+                    ax.plot(p["value"], units.value(kind, p[k]), "k|", ms=12)
+            if limit is not None:
+                ax.axhline(units.value(kind, limit), color="C3", ls="--", lw=1.2,
+                           label=f"limit {units.text(kind, limit)} {units.unit(kind)}")
+            ax.set_xlabel(f"{key} [{unit}]")
+            ax.set_ylabel(f"{label} [{units.unit(kind)}]")
+            ax.set_title(f"{label.capitalize()} vs {key}", fontsize=11)
+            ax.grid(True, alpha=0.3)
+            ax.legend(fontsize=8)
+        values = [units.value(kind, p[k]) for p in data]
+        alt = (f"The {label} [{units.unit(kind)}] against {key} [{unit}] at the {len(data)} "
+               f"scanned values, from {number_text(min(values))} to {number_text(max(values))}, "
+               "inside the corridor in blue, outside in red")
+        if not c.get("empty"):
+            alt += (f"; the corridor, {number_text(c['lower'])} to {number_text(c['upper'])} "
+                    f"{unit}, shaded")
+        if limit is not None:
+            alt += f"; the {units.text(kind, limit)} {units.unit(kind)} limit as a dashed line"
+        figures.append((label, alt + ".", _figure(draw)))
+
+    body = f"""<h1>{_e(title)}</h1>
+<p class="note">Corridor report: the interval of {_e(key)} that is captured and within the limits.</p>
+{_provenance(meta, "corridor (reentry corridor --report)")}
+<h2>Inputs</h2>
+<h3>Search and limits</h3>
+{search_table}
+<h3>Scenario (the varied key apart)</h3>
+{_inputs_table(meta, units)}
+<h2>The corridor</h2>
+<p id="corridor" class="{cls}">{_e(words)}</p>
+{bounds_table}
+<h2>Figures</h2>
+{_figures_html(figures)}
+<h2>Scanned values</h2>
+{scan_table}
+{_FOOTER.replace("reentry report", "reentry corridor --report")}"""
+    _write(out, _page(title, body))
+    return len(figures)

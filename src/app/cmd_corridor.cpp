@@ -4,15 +4,20 @@
 #include <fmt/format.h>
 
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
 
 #include "app/cli_paths.hpp"
 #include "app/command_registry.hpp"
+#include "app/python_plotting.hpp"
+#include "app/report_support.hpp"
 #include "app/unit_system.hpp"
 #include "core/analysis/corridor.hpp"
 #include "io/corridor_output.hpp"
 #include "io/corridor_run.hpp"
 #include "io/design_inputs.hpp"
+#include "io/output_file.hpp"
 
 namespace reentry::app {
 namespace {
@@ -23,18 +28,43 @@ struct corridor_cli {
   std::size_t threads = 0;
   std::string units = "si";
   bool json = false;
+  std::string report;  // the HTML report (docs/report.md)
+  std::vector<std::string> argv;
 };
+
+// The corridor's HTML report (docs/report.md), drawn by reentry_plot from the --json object and
+// what made it.
+int write_corridor_report(const corridor_cli& o, const nlohmann::json& result, const scenario& s) {
+  const temporary_directory dir;
+  const std::string summary = dir.path() + "/corridor.json";
+  const std::string meta_file = dir.path() + "/meta.json";
+  io::write_file_atomically(summary, result.dump(2));
+  io::write_file_atomically(meta_file,
+                            report_metadata(o.argv, s, o.scenario_path, o.units).dump(2));
+  return run_reentry_plot(
+      {"corridor-report", "--summary", summary, "--meta", meta_file, "-o", o.report});
+}
 
 int run_corridor(const corridor_cli& o) {
   const io::output_units units = io::output_units_named(o.units);
   io::corridor_setup setup = io::parse_corridor_arguments(o.arguments);
+  // With the report on standard output (--report -), the table goes to stderr.
+  std::FILE* const text = summary_stream("corridor", {{"--report", o.report}}, o.json);
   const io::scenario_source source(o.scenario_path, setup.overrides);
+  refuse_outputs_over_inputs(source.input(), {{"--report", o.report}});
   io::check_corridor_scenario(setup.request, source, o.scenario_path);
   const analysis::corridor_result r = io::run_corridor(source, setup.request, o.threads);
+  const nlohmann::json result = io::corridor_json(setup.request, r);
   if (o.json)
-    fmt::print("{}\n", io::corridor_json(setup.request, r).dump(2));
+    fmt::print("{}\n", result.dump(2));
   else
-    fmt::print("{}", io::corridor_text(setup.request, r, units));
+    fmt::print(text, "{}", io::corridor_text(setup.request, r, units));
+  if (!o.report.empty()) {
+    if (const int status = write_corridor_report(o, result, source.input().s); status != 0)
+      return status;
+    if (!o.json && o.report != "-")
+      fmt::print(text, "corridor: report written to {}\n", o.report);
+  }
   return 0;
 }
 
@@ -72,7 +102,15 @@ void add_corridor_command(CLI::App& app, context& ctx) {
   cmd->add_option("--set", o->arguments.set, "override a key: --set vehicle.mass=\"20 kg\"");
   add_units_option(cmd, o->units, "the heat flux and heat load of the table (JSON is SI)");
   cmd->add_flag("--json", o->json, "print the result as one JSON object (SI)");
-  cmd->callback([o, &ctx] { ctx.exit_code = run_corridor(*o); });
+  cmd->add_option("--report", o->report,
+                  "write a self-contained HTML report: the corridor and its bounds, every "
+                  "scanned value, the results against the key with the limits ('-': to stdout; "
+                  "docs/report.md)")
+      ->check(file_name());
+  cmd->callback([o, &ctx] {
+    o->argv = ctx.argv;
+    ctx.exit_code = run_corridor(*o);
+  });
 }
 
 namespace {

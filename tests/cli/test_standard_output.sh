@@ -94,12 +94,13 @@ fi
 
 if $plotting; then
 # A report to stdout: one HTML document (HTML's doctype first, its </html> last), the line about
-# it on stderr; the same for the Monte Carlo's and the sweep's reports.
+# it on stderr; the same for the Monte Carlo's, the sweep's and the corridor's reports.
 is_html() {
   [ "$(head -c 15 "$1")" = "<!DOCTYPE html>" ] && [ "$(tail -c 8 "$1" | tr -d '\n')" = "</html>" ]
 }
 for words in "report $scenario -o -" "montecarlo $mc --samples 4 --report -" \
-  "sweep $src/examples/freeflyer-3deg.toml --vary entry.flight_path_angle=-2deg:-3deg:1deg --report -"; do
+  "sweep $src/examples/freeflyer-3deg.toml --vary entry.flight_path_angle=-2deg:-3deg:1deg --report -" \
+  "corridor $src/examples/freeflyer-3deg.toml --vary entry.flight_path_angle --max-load 4g --points 5 --report -"; do
   # shellcheck disable=SC2086
   if "$reentry" $words >"$w/page.html" 2>"$w/err" && is_html "$w/page.html" && [ -s "$w/err" ]; then
     echo "ok   ${words%% *} ... -: one HTML document on stdout"
@@ -132,6 +133,9 @@ expect_error montecarlo "$mc" --samples 4 -o - --json -- \
   "reentry: error: montecarlo: --json and --out - both write to standard output; give --out a file name, or leave out --json (the summary then goes to standard error)"
 expect_error montecarlo "$mc" --samples 4 -o - --track - -- \
   "reentry: error: montecarlo: --out - and --track - both write to standard output; give one of them a file name"
+expect_error corridor "$src/examples/freeflyer-3deg.toml" --vary entry.flight_path_angle --max-load 4g \
+  --report - --json -- \
+  "reentry: error: corridor: --json and --report - both write to standard output; give --report a file name, or leave out --json (the summary then goes to standard error)"
 expect_error montecarlo "$mc" --samples 4 -o - --report "$w/mc.html" -- \
   "reentry: error: --report reads the samples' rows back from their file: with --out - they go to standard output instead; give --out a file name, or leave it out"
 # Two outputs into one file (the second would replace the first), also through another spelling.

@@ -1,6 +1,6 @@
-"""`reentry report` and `reentry montecarlo --report` (docs/report.md), rendered in headless
-Chromium (Debian's chromium): each page is dumped to a DOM and to a screenshot, and the DOM is read
-with html.parser. What is asserted, and against what:
+"""`reentry report`, `reentry montecarlo --report`, `sweep --report` and `corridor --report`
+(docs/report.md), rendered in headless Chromium (Debian's chromium): each page is dumped to a DOM
+and to a screenshot, and the DOM is read with html.parser. What is asserted, and against what:
 - the inputs table holds the vehicle's mass equal to the scenario file's (read here with tomllib
   and converted to kg by the definitions of the units: NIST SP 811, 1 slug = 14.593902937 kg);
 - the peak entry load is `reentry run --json`'s entry_max_load_g to the digits the page prints
@@ -299,6 +299,41 @@ def test_sweep_report(cli, cli_json, tmp_path):
         assert ("verdict-met" if met else "verdict-not-met") in dom.cell_classes[("sweep", f"point-{i}")][-1]
     load_alt = next(img["alt"] for img in dom.images if img["alt"].startswith("The peak entry load"))
     assert "the 10 g limit as a dashed line" in load_alt
+
+
+def test_corridor_report(cli, cli_json, tmp_path):
+    # The Freeflyer's 4 g corridor (docs/design-tools.md), against the same run's --json: the
+    # corridor's words, its bounds and every scanned value to the digits the page prints.
+    scenario = os.path.join(EXAMPLES, "freeflyer-3deg.toml")
+    page = tmp_path / "corridor.html"
+    c = cli_json("corridor", scenario, "--vary", "entry.flight_path_angle", "--max-load", "4g",
+                 "--set", 'stop.altitude="10000 ft"', "--json", "--report", str(page))
+    assert not c["empty"] and c["lower_reason"] == "max_load" and c["upper_reason"] == "skip_out"
+    dom = _render(page, tmp_path)
+    _check_page(dom)
+    for table in ("provenance", "search", "inputs", "bounds", "scan"):
+        assert table in dom.tables, table
+    assert dom.ids["prov-version"].strip() == cli("--version").stdout.strip()
+    words = dom.ids["corridor"]
+    assert number_in(words, c["lower"]) and number_in(words, c["upper"]), words
+    assert "the load limit" in words and "a skip-out" in words, words
+    for side in ("lower", "upper"):
+        b = c[f"{side}_bound"]
+        inside, outside = dom.rows[("bounds", side)], dom.rows[("bounds", f"{side}-outside")]
+        assert _equal_to_printed_digits(inside[1], b["inside"]["value"]), (inside, b)
+        assert inside[3] == "inside" and outside[3] == f"outside: {b['outside']['verdict']}"
+        assert _equal_to_printed_digits(inside[4], b["inside"]["judged_load_g"]), (inside, b)
+    scan = sorted(c["scan"], key=lambda p: p["value"])
+    assert len(scan) == c["scan_points"] == 41
+    for i, p in enumerate(scan):
+        cells = dom.rows[("scan", f"scan-{i}")]
+        assert _equal_to_printed_digits(cells[0], p["value"]), (cells, p)
+        assert cells[2] == ("inside" if p["verdict"] == "inside" else f"outside: {p['verdict']}")
+        assert _equal_to_printed_digits(cells[3], p["judged_load_g"]), (cells, p)
+    alts = [img["alt"] for img in dom.images]
+    assert len(alts) == 3, alts
+    assert any(a.startswith("The peak load (judged) [g]") and "the 4 g limit as a dashed line" in a
+               for a in alts), alts
 
 
 def test_number_text_rule():
