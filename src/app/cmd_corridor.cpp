@@ -10,14 +10,12 @@
 
 #include "app/cli_paths.hpp"
 #include "app/command_registry.hpp"
-#include "app/python_plotting.hpp"
 #include "app/report_support.hpp"
 #include "app/unit_system.hpp"
 #include "core/analysis/corridor.hpp"
 #include "io/corridor_output.hpp"
 #include "io/corridor_run.hpp"
 #include "io/design_inputs.hpp"
-#include "io/output_file.hpp"
 
 namespace reentry::app {
 namespace {
@@ -31,19 +29,6 @@ struct corridor_cli {
   std::string report;  // the HTML report (docs/report.md)
   std::vector<std::string> argv;
 };
-
-// The corridor's HTML report (docs/report.md), drawn by reentry_plot from the --json object and
-// what made it.
-int write_corridor_report(const corridor_cli& o, const nlohmann::json& result, const scenario& s) {
-  const temporary_directory dir;
-  const std::string summary = dir.path() + "/corridor.json";
-  const std::string meta_file = dir.path() + "/meta.json";
-  io::write_file_atomically(summary, result.dump(2));
-  io::write_file_atomically(meta_file,
-                            report_metadata(o.argv, s, o.scenario_path, o.units).dump(2));
-  return run_reentry_plot(
-      {"corridor-report", "--summary", summary, "--meta", meta_file, "-o", o.report});
-}
 
 int run_corridor(const corridor_cli& o) {
   const io::output_units units = io::output_units_named(o.units);
@@ -60,7 +45,9 @@ int run_corridor(const corridor_cli& o) {
   else
     fmt::print(text, "{}", io::corridor_text(setup.request, r, units));
   if (!o.report.empty()) {
-    if (const int status = write_corridor_report(o, result, source.input().s); status != 0)
+    // (The page is drawn by reentry_plot from the --json object and what made it.)
+    const nlohmann::json meta = report_metadata(o.argv, source.input().s, o.scenario_path, o.units);
+    if (const int status = draw_report_page("corridor-report", result, meta, o.report); status != 0)
       return status;
     if (!o.json && o.report != "-")
       fmt::print(text, "corridor: report written to {}\n", o.report);

@@ -104,14 +104,9 @@ int replay(const montecarlo_cli& o, const analysis::dispersion_plan& plan, std::
 // the summary and what made it.
 int write_montecarlo_report(const montecarlo_cli& o, const std::string& csv,
                             const nlohmann::json& summary, const scenario& nominal) {
-  const temporary_directory dir;
-  const std::string summary_file = dir.path() + "/summary.json";
-  const std::string meta = dir.path() + "/meta.json";
-  io::write_file_atomically(summary_file, summary.dump(2));
-  io::write_file_atomically(meta,
-                            report_metadata(o.argv, nominal, o.scenario_path, o.units).dump(2));
-  return run_reentry_plot({"montecarlo-report", "--csv", csv, "--summary", summary_file, "--meta",
-                           meta, "-o", o.report});
+  return draw_report_page("montecarlo-report", summary,
+                          report_metadata(o.argv, nominal, o.scenario_path, o.units), o.report,
+                          {"--csv", csv});
 }
 
 int run_montecarlo(montecarlo_cli o) {

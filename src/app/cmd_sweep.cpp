@@ -11,7 +11,6 @@
 #include "app/cli_paths.hpp"
 #include "app/command_registry.hpp"
 #include "app/design_tool_support.hpp"
-#include "app/python_plotting.hpp"
 #include "app/report_support.hpp"
 #include "app/unit_system.hpp"
 #include "core/error.hpp"
@@ -40,17 +39,11 @@ struct sweep_cli {
 // made it.
 int write_sweep_report(const sweep_cli& o, const std::vector<io::varied_key>& keys,
                        const std::vector<io::sweep_row>& rows, const scenario& s) {
-  const temporary_directory dir;
-  const std::string summary = dir.path() + "/sweep.json";
-  const std::string meta_file = dir.path() + "/meta.json";
-  io::write_file_atomically(summary, io::sweep_json(keys, rows).dump(2));
   nlohmann::json meta = report_metadata(o.argv, s, o.scenario_path, o.units);
   meta["varied"] = nlohmann::json::array();
   for (const io::varied_key& k : keys)
     meta["varied"].push_back({{"key", k.key}, {"unit", k.unit}, {"column", k.column}});
-  io::write_file_atomically(meta_file, meta.dump(2));
-  return run_reentry_plot(
-      {"sweep-report", "--summary", summary, "--meta", meta_file, "-o", o.report});
+  return draw_report_page("sweep-report", io::sweep_json(keys, rows), meta, o.report);
 }
 
 int run_sweep(const sweep_cli& o) {

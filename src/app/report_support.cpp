@@ -7,8 +7,10 @@
 #include <map>
 #include <optional>
 
+#include "app/python_plotting.hpp"
 #include "core/scenario/keys.hpp"
 #include "core/units.hpp"
+#include "io/output_file.hpp"
 #include "io/trajectory_output.hpp"
 #include "io/utc_time.hpp"
 
@@ -228,6 +230,19 @@ json report_metadata(const std::vector<std::string>& argv, const scenario& s,
           {"scenario_file", scenario_file},
           {"scenario", s.name},
           {"inputs", report_inputs_json(s)}};
+}
+
+int draw_report_page(std::string_view page, const nlohmann::json& result, const json& meta,
+                     const std::string& out, const std::vector<std::string>& inputs) {
+  const temporary_directory dir;
+  const std::string result_file = dir.path() + "/result.json";
+  const std::string meta_file = dir.path() + "/meta.json";
+  io::write_file_atomically(result_file, result.dump(2));
+  io::write_file_atomically(meta_file, meta.dump(2));
+  std::vector<std::string> args{std::string(page)};
+  args.insert(args.end(), inputs.begin(), inputs.end());
+  args.insert(args.end(), {"--summary", result_file, "--meta", meta_file, "-o", out});
+  return run_reentry_plot(args);
 }
 
 }  // namespace reentry::app

@@ -31,4 +31,12 @@ nlohmann::json report_metadata(const std::vector<std::string>& argv, const scena
 // is added where the drag coefficient is a constant.
 nlohmann::json report_inputs_json(const scenario& s);
 
+// Has reentry_plot draw the page `page` ("montecarlo-report", "sweep-report", "corridor-report")
+// to `out` from a result's JSON (its --json object) and the report's metadata, both handed over
+// in a temporary folder, with `inputs` (e.g. {"--csv", FILE}) before them. reentry_plot's exit
+// status.
+int draw_report_page(std::string_view page, const nlohmann::json& result,
+                     const nlohmann::json& meta, const std::string& out,
+                     const std::vector<std::string>& inputs = {});
+
 }  // namespace reentry::app
