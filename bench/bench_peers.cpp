@@ -141,6 +141,10 @@ BENCHMARK(odeint_rk78_run)->Apply(tolerances);
 BENCHMARK_CAPTURE(steps, engine_dopri5, "engine_dopri5")->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(steps, engine_dop853, "engine_dop853")->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(steps, engine_dop853_hinit, "engine_dop853_hinit")->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(steps, engine_dop853_lanes2, "engine_dop853_lanes2")
+    ->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(steps, engine_dop853_lanes4, "engine_dop853_lanes4")
+    ->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(steps, odeint_dopri5, "odeint_dopri5")->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(steps, odeint_rk78, "odeint_rk78")->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(rhs, engine_exponential, "engine", "exponential");

@@ -120,6 +120,10 @@ struct direct_ballistic {
 
   // Odeint's system signature.
   void operator()(const entry_state& y, entry_state& dydt, double /*t*/) const {
+    evaluate(y.data(), dydt.data());
+  }
+  // The same on 7 components anywhere (steps_lanes: a lane of a longer state).
+  void evaluate(const double* y, double* dydt) const {
     const double r2 = y[0] * y[0] + y[1] * y[1] + y[2] * y[2];
     const double rn = std::sqrt(r2);
     const double rho = density(rn - radius);
@@ -680,10 +684,53 @@ step_counts steps_odeint(const steps_case& c) {
   return out;
 }
 
-// A steps case by name: engine_dopri5, engine_dop853, engine_dop853_hinit (the engine's own
-// first step), odeint_dopri5, odeint_rk78.
+// Lanes: L copies of the case, each its own trajectory (the speed scaled by 1, 0.995, 1.005,
+// 1.01, ...), integrated as one state of 7 L components by DOP853: one step size for all, the
+// error norm over all (so not the scalar runs' steps, nor their bits). Not a batch mode: an
+// upper bound on what stepping samples together can gain in arithmetic throughput over the
+// scalar integrator, measured per lane-evaluation (issue 19, "an ensemble mode";
+// docs/performance.md).
+template <std::size_t L>
+inline step_counts steps_lanes(const steps_case& c) {
+  constexpr std::size_t n = reentry::state_size;
+  using lanes_state = std::array<double, n * L>;
+  const auto f = [&](double /*t*/, const lanes_state& y, lanes_state& dydt) {
+    for (std::size_t l = 0; l < L; ++l)
+      c.physics.evaluate(y.data() + l * n, dydt.data() + l * n);
+  };
+  lanes_state y0{};
+  for (std::size_t l = 0; l < L; ++l) {
+    const double scale = l == 0 ? 1.0 : 1.0 + (l % 2 == 1 ? -0.005 : 0.005) * ((l + 1) / 2);
+    for (std::size_t i = 0; i < n; ++i)
+      y0[l * n + i] = c.y0[i] * (i >= 3 && i < 6 ? scale : 1.0);
+  }
+  reentry::ode::embedded_rk<n * L> rk(reentry::ode::rk_method::dop853,
+                                      {.relative = 1e-8, .absolute = 1e-11},
+                                      reentry::ode::dense_policy::on_request);
+  rk.start(f, 0.0, y0, 1.0);
+  const auto lowest = [&] {
+    double a = 1e300;
+    for (std::size_t l = 0; l < L; ++l) {
+      entry_state yl;
+      std::copy_n(rk.y().begin() + l * n, n, yl.begin());
+      a = std::min(a, c.physics.altitude(yl));
+    }
+    return a;
+  };
+  while (lowest() > k_stop_altitude_m)
+    rk.step(f, 1e4);
+  return {rk.accepted_steps(), rk.rejected_steps(), rk.evaluations() * L, rk.y()[3]};
+}
+
+// A steps case by name: engine_dop853_lanes2, engine_dop853_lanes4 (steps_lanes; evaluations
+// counted per lane), engine_dopri5, engine_dop853, engine_dop853_hinit (the engine's own first
+// step), odeint_dopri5, odeint_rk78.
 inline step_counts steps_by_name(const steps_case& c, const std::string& name) {
   using reentry::ode::rk_method;
+  if (name == "engine_dop853_lanes2")
+    return steps_lanes<2>(c);
+  if (name == "engine_dop853_lanes4")
+    return steps_lanes<4>(c);
   if (name == "engine_dopri5")
     return steps_engine(c, rk_method::dopri5);
   if (name == "engine_dop853")
