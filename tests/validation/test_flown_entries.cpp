@@ -388,6 +388,36 @@ TEST(LoadPeaks, APeakOnAKinkOfTheAtmosphereIsListed) {
               1e-9 * r.max_load.load_g);
 }
 
+// The same over the thesis model, whose layer bases are jumps (atmosphere_model::jumps_m): a
+// density factor's point is a kink of the density, not a jump, so a peak on it is listed. The
+// Freeflyer 3 deg with the factor 3 above 245,000 ft, falling linearly to 1 at 240,000 ft: the
+// load rises into 245,000 ft (74,676 m, 0.3048 m/ft exact) and falls after it, as the factor
+// falls by 3 over 1,524 m where the air thickens by exp(1524 / 7000) = 1.24 only. The run gave
+// 0.720 g there and, before jumps_m, no load_peak (every breakpoint of a continued model was
+// taken for a jump).
+TEST(LoadPeaks, APeakOnADensityFactorsPointOverTheThesisModelIsListed) {
+  const auto r = run_trajectory(
+      example("freeflyer-3deg",
+              {{"atmosphere.density_factor", R"([["240000 ft", 1.0], ["245000 ft", 3.0]])"},
+               {"stop.altitude", "60 km"},
+               {"output.step", "0.01 s"}}));
+  ASSERT_EQ(r.end, outcome::stop_altitude);
+  const double point_m = 245000.0 * 0.3048;
+  const auto it = std::find_if(r.events.begin(), r.events.end(), [&](const auto& e) {
+    return e.name == "load_peak" && std::abs(e.state.altitude_m - point_m) < 1e-3;
+  });
+  ASSERT_NE(it, r.events.end());
+  // A maximum: no row of the 0.01 s grid within 5 s of it is higher.
+  int neighbours = 0;
+  for (const trajectory_sample& row : r.samples) {
+    if (std::abs(row.time_s - it->state.time_s) < 5.0) {
+      ++neighbours;
+      EXPECT_LE(row.load_g, it->state.load_g) << row.time_s;
+    }
+  }
+  EXPECT_GE(neighbours, 999);
+}
+
 // heat_flux_peak events follow the same rule, with a floor of 10 kW/m2 (ten times the 1 kW/m2
 // below which no heat peak is listed): 5% of the peak or 10 kW/m2, the prominence recomputed from
 // the rows as above. Not listed: the ballistic capsule's 1.387121 MW/m2 at 105.39 s, 1 s before

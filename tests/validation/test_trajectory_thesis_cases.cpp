@@ -91,6 +91,7 @@ class thesis_without_continuation final : public atmosphere_model {
   [[nodiscard]] std::vector<double> breakpoints_m() const override {
     return m_model.breakpoints_m();
   }
+  [[nodiscard]] std::vector<double> jumps_m() const override { return m_model.jumps_m(); }
 
  private:
   thesis_atmosphere m_model;

@@ -42,6 +42,10 @@ class atmosphere_model {
   // Altitudes where the model's derivatives jump (layer bases, table rows), ascending. An
   // integrator stops at these so the kinks do not spoil its step control.
   [[nodiscard]] virtual std::vector<double> breakpoints_m() const { return {}; }
+  // Those of the breakpoints where the density itself jumps (the thesis's layer bases): a peak
+  // of the load there is the model's step, not the flight's. Default: none (the density is
+  // continuous and only kinks at its breakpoints).
+  [[nodiscard]] virtual std::vector<double> jumps_m() const { return {}; }
   // The density at altitude_m by the formula of the layer that holds layer_altitude_m, continued
   // past that layer's ends: smooth through the breakpoints, so that an integration step towards
   // one has no jump or kink to measure (the trajectory engine steps across a layer base with the

@@ -91,6 +91,8 @@ class scaled_atmosphere final : public atmosphere_model {
   // The inner model's breakpoints and the profile's points (kinks of the factor), merged,
   // ascending, without duplicates.
   [[nodiscard]] std::vector<double> breakpoints_m() const override;
+  // The inner model's: the profile is continuous (linear between its points, constant beyond).
+  [[nodiscard]] std::vector<double> jumps_m() const override { return m_inner->jumps_m(); }
   // Where the inner model continues its layers: the inner layer and the profile's piece (a
   // segment between two points, or the constant beyond an end) that hold layer_altitude_m, both
   // continued to altitude_m.

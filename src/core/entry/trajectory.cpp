@@ -413,6 +413,7 @@ void engine::build_events() {
                         "mach_" + number_text(m)});
   }
   const bool continued = m_dyn.atmosphere().continues_layers();
+  const std::vector<double> jumps = m_dyn.atmosphere().jumps_m();
   for (double b : m_dyn.atmosphere().breakpoints_m()) {
     if (b > 0.0) {
       m_events.push_back({.quantity = event_quantity::altitude,
@@ -421,7 +422,7 @@ void engine::build_events() {
                           .role = event_role::breakpoint,
                           .name = "atmosphere_breakpoint",
                           .continued = continued,
-                          .jump = continued});
+                          .jump = std::find(jumps.begin(), jumps.end(), b) != jumps.end()});
     }
   }
   if (m_dyn.aero().is_table()) {
@@ -755,8 +756,8 @@ void engine::keep_peak(const char* name, bool load, double t, const entry_state&
 // before t: that value ends the window (the bracket of a maximum in the step before), and if the
 // values fall into the jump, a point extrapolated just beyond closes the bracket of a maximum
 // inside the crossing step, which no later step end could close. The value just before the jump
-// also counts for the flight's maxima (a load rising to a base peaks there), but not as an event:
-// it is the model's step.
+// also counts for the flight's maxima (a load rising to a base peaks there); where the value
+// jumps it is the model's step and no event, where it only kinks restart_peak_window lists it.
 void engine::close_peaks_before_jump(double t, rk& previous, rk& current) {
   if (m_opt.lean)
     return;
