@@ -918,8 +918,11 @@ def _corridor_words(c, units):
         words = f"The corridor of {key} is empty: no scanned value meets every limit."
         closest = c.get("closest")
         if closest:
-            words += (f" The closest approach is {number_text(closest['value'])} {unit} "
-                      f"({closest.get('verdict')}).")
+            reason = _CORRIDOR_REASONS.get(closest.get("verdict"), closest.get("verdict"))
+            words += f" The closest approach is {number_text(closest['value'])} {unit}, held back by {reason}"
+            if closest.get("excess") is not None:
+                words += f" ({closest['excess'] * 100:+.1f}% over it)"
+            words += "."
         return "verdict-not-met", words
     words = (f"{key} from {number_text(c['lower'])} to {number_text(c['upper'])} {unit} "
              f"(width {number_text(c['width'])} {unit}) is captured and within every limit; "
@@ -955,9 +958,11 @@ def corridor_report(summary_path, out, meta_path=None, title=None):
     for side in ("lower", "upper"):
         b = c.get(f"{side}_bound")
         if b:
-            bounds += [(side, b["inside"]), (f"{side}, just outside", b["outside"])]
-    points = scan + [p for _, p in bounds]
-    scales = {k: max([abs(units.value(kind, p[k])) for p in points if p.get(k) is not None]
+            # A bound set by the end of the search range has no run just outside it (None).
+            bounds += [(side, b["inside"]), (f"{side}, just outside", b.get("outside"))]
+    # An invalid point (a value the scenario cannot be built at) has no results to draw or scale.
+    results = [p for p in scan + [p for _, p in bounds if p] if p.get("verdict") != "invalid"]
+    scales = {k: max([abs(units.value(kind, p[k])) for p in results if p.get(k) is not None]
                      or [0.0]) or None for k, _, kind, _ in _CORRIDOR_RESULTS}
     limits = c.get("limits", {})
 
@@ -966,8 +971,10 @@ def corridor_report(summary_path, out, meta_path=None, title=None):
             "".join(f"<th>{_e(label)} [{_e(units.unit(kind))}]</th>"
                     for _, label, kind, _ in _CORRIDOR_RESULTS) + "<th>load phase</th></tr>")
     bound_rows = "\n".join(
-        f'<tr data-key="{_e(name.replace(", just outside", "-outside"))}"><th>{_e(name)}</th>'
-        f'<td class="num">{_e(number_text(p["value"]))}</td>{_corridor_point_cells(p, units, scales)}</tr>'
+        f'<tr data-key="{_e(name.replace(", just outside", "-outside"))}"><th>{_e(name)}</th>' +
+        (f'<td class="num">{_e(number_text(p["value"]))}</td>{_corridor_point_cells(p, units, scales)}</tr>'
+         if p else f'<td colspan="{len(_CORRIDOR_RESULTS) + 4}">none: '
+                   f'{_e(_CORRIDOR_REASONS["within"])}</td></tr>')
         for name, p in bounds)
     bounds_table = (f'<table id="bounds">\n<tr><th>bound</th>{head[4:]}\n{bound_rows}\n</table>'
                     if bounds else "")
@@ -1000,7 +1007,7 @@ def corridor_report(summary_path, out, meta_path=None, title=None):
 
     figures = []
     for k, label, kind, limit_key in _CORRIDOR_RESULTS:
-        data = [p for p in scan if p.get(k) is not None]
+        data = [p for p in scan if p.get(k) is not None and p.get("verdict") != "invalid"]
         if not data:
             continue
         limit = limits.get(limit_key)
@@ -1016,7 +1023,7 @@ def corridor_report(summary_path, out, meta_path=None, title=None):
             ax.plot([p["value"] for p in data], [units.value(kind, p[k]) for p in data], "-",
                     color="0.6", lw=0.8, zorder=0)
             for _, p in bounds:
-                if p.get(k) is not None:
+                if p and p.get(k) is not None and p.get("verdict") != "invalid":
                     ax.plot(p["value"], units.value(kind, p[k]), "k|", ms=12)
             if limit is not None:
                 ax.axhline(units.value(kind, limit), color="C3", ls="--", lw=1.2,
@@ -1027,9 +1034,12 @@ def corridor_report(summary_path, out, meta_path=None, title=None):
             ax.grid(True, alpha=0.3)
             ax.legend(fontsize=8)
         values = [units.value(kind, p[k]) for p in data]
+        inside = sum(p.get("verdict") == "inside" for p in data)
+        colours = [f"{n} inside the corridor in blue" for n in [inside] if n] + \
+                  [f"{n} outside in red" for n in [len(data) - inside] if n]
         alt = (f"The {label} [{units.unit(kind)}] against {key} [{unit}] at the {len(data)} "
                f"scanned values, from {number_text(min(values))} to {number_text(max(values))}, "
-               "inside the corridor in blue, outside in red")
+               + " and ".join(colours))
         if not c.get("empty"):
             alt += (f"; the corridor, {number_text(c['lower'])} to {number_text(c['upper'])} "
                     f"{unit}, shaded")
@@ -1037,17 +1047,20 @@ def corridor_report(summary_path, out, meta_path=None, title=None):
             alt += f"; the {units.text(kind, limit)} {units.unit(kind)} limit as a dashed line"
         figures.append((label, alt + ".", _figure(draw)))
 
+    phase_limit = c.get("phase_limit")
+    phase_note = (f'<p id="phase-limit" class="note">{_e(phase_limit["note"][:1].upper() + phase_limit["note"][1:])}.</p>\n'
+                  if phase_limit and phase_limit.get("note") else "")
     body = f"""<h1>{_e(title)}</h1>
 <p class="note">Corridor report: the interval of {_e(key)} that is captured and within the limits.</p>
 {_provenance(meta, "corridor (reentry corridor --report)")}
 <h2>Inputs</h2>
 <h3>Search and limits</h3>
 {search_table}
-<h3>Scenario (the varied key apart)</h3>
+<h3>Scenario (each scanned run sets {_e(key)} to its value)</h3>
 {_inputs_table(meta, units)}
 <h2>The corridor</h2>
 <p id="corridor" class="{cls}">{_e(words)}</p>
-{bounds_table}
+{phase_note}{bounds_table}
 <h2>Figures</h2>
 {_figures_html(figures)}
 <h2>Scanned values</h2>

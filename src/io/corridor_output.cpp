@@ -84,13 +84,13 @@ json corridor_point_json(const corridor_point& p) {
           {"excess", number_or_null(p.excess)},
           {"outcome", p.outcome},
           {"message", p.message.empty() ? json(nullptr) : json(p.message)},
-          {"max_load_g", p.max_load_g},
+          {"max_load_g", flown ? json(p.max_load_g) : json()},
           {"entry_max_load_g", flown ? json(p.entry_max_load_g) : json()},
           {"touchdown_load_g", p.touchdown_load_g ? json(*p.touchdown_load_g) : json()},
           {"judged_load_g", flown ? json(p.judged_load_g) : json()},
           {"load_phase", flown ? json(p.load_phase) : json()},
-          {"max_heat_flux_w_m2", p.max_heat_flux_w_m2},
-          {"heat_load_j_m2", p.heat_load_j_m2}};
+          {"max_heat_flux_w_m2", flown ? json(p.max_heat_flux_w_m2) : json()},
+          {"heat_load_j_m2", flown ? json(p.heat_load_j_m2) : json()}};
 }
 
 namespace {

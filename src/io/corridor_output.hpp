@@ -20,7 +20,8 @@ struct corridor_request {
   std::string scenario_name;
 };
 
-// One evaluation as JSON: value (in the key's unit), verdict, excess, outcome, message, peaks.
+// One evaluation as JSON: value (in the key's unit), verdict, excess, outcome, message, peaks
+// (null for an invalid value, which was not flown).
 nlohmann::json corridor_point_json(const analysis::corridor_point& p);
 
 // {"key", "unit", "lower", "upper", "lower_reason", "upper_reason", "empty", "runs", ...}: the

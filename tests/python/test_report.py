@@ -336,6 +336,45 @@ def test_corridor_report(cli, cli_json, tmp_path):
                for a in alts), alts
 
 
+def test_corridor_report_at_the_end_of_the_range(cli_json, tmp_path):
+    # The same 4 g corridor searched over 1 to -3 deg in 9 points: 1 and 0.5 deg cannot be built
+    # (an entry from an orbit descends), 0 and -0.5 deg skip out, -1 to -3 deg are inside, so
+    # the lower bound is the end of the range (no run outside it) and the upper is the skip-out.
+    scenario = os.path.join(EXAMPLES, "freeflyer-3deg.toml")
+    page = tmp_path / "corridor.html"
+    c = cli_json("corridor", scenario, "--vary", "entry.flight_path_angle", "--max-load", "4g",
+                 "--set", 'stop.altitude="10000 ft"', "--within=1deg:-3deg", "--points", "9",
+                 "--json", "--report", str(page))
+    assert c["lower"] == -3.0 and c["lower_reason"] == "within" and c["upper_reason"] == "skip_out"
+    assert c["lower_bound"]["outside"] is None
+    invalid = [p for p in c["scan"] if p["verdict"] == "invalid"]
+    assert [p["value"] for p in invalid] == [1.0, 0.5]
+    # Not flown: no peaks, null rather than 0.
+    assert all(p[k] is None for p in invalid
+               for k in ("max_load_g", "judged_load_g", "max_heat_flux_w_m2", "heat_load_j_m2"))
+    dom = _render(page, tmp_path)
+    _check_page(dom)
+    assert "the end of the search range" in dom.ids["corridor"]
+    assert dom.rows[("bounds", "lower-outside")][1:] == ["none: the end of the search range"]
+    assert _equal_to_printed_digits(dom.rows[("bounds", "lower")][1], -3.0)
+    scan = sorted(c["scan"], key=lambda p: p["value"])
+    for i, p in enumerate(scan):
+        cells = dom.rows[("scan", f"scan-{i}")]
+        if p["verdict"] == "invalid":
+            assert cells[2] == "outside: invalid" and cells[3] == p["message"], cells
+    # The figures draw the 7 values that were flown: the lowest load is the 0 deg skip-out's.
+    flown = [p for p in scan if p["verdict"] != "invalid"]
+    alts = [img["alt"] for img in dom.images]
+    assert len(alts) == 3, alts
+    for a in alts:
+        assert f"at the {len(flown)} scanned values" in a, a
+        assert "5 inside the corridor in blue and 2 outside in red" in a, a
+    low = min(p["judged_load_g"] for p in flown)
+    load_alt = next(a for a in alts if a.startswith("The peak load (judged) [g]"))
+    lowest = re.search(r"from (\S+) to", load_alt)
+    assert lowest and _equal_to_printed_digits(lowest.group(1), low), load_alt
+
+
 def test_number_text_rule():
     # The rule of docs/report.md, "Numbers": at most 6 significant digits, no -0, 0 below 1e-9 of
     # the scale, positional from 1e-4 to 10^6.
