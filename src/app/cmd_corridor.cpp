@@ -16,6 +16,7 @@
 #include "io/corridor_output.hpp"
 #include "io/corridor_run.hpp"
 #include "io/design_inputs.hpp"
+#include "io/output_path.hpp"
 
 namespace reentry::app {
 namespace {
@@ -37,6 +38,7 @@ int run_corridor(const corridor_cli& o) {
   std::FILE* const text = summary_stream("corridor", {{"--report", o.report}}, o.json);
   const io::scenario_source source(o.scenario_path, setup.overrides);
   refuse_outputs_over_inputs(source.input(), {{"--report", o.report}});
+  io::check_output_folder(o.report, "--report");  // drawn after the search
   io::check_corridor_scenario(setup.request, source, o.scenario_path);
   const analysis::corridor_result r = io::run_corridor(source, setup.request, o.threads);
   const nlohmann::json result = io::corridor_json(setup.request, r);

@@ -32,6 +32,7 @@
 #include "io/montecarlo_run.hpp"
 #include "io/ordered_runner.hpp"
 #include "io/output_file.hpp"
+#include "io/output_path.hpp"
 #include "io/scenario_file.hpp"
 #include "io/standard_output.hpp"
 #include "io/trajectory_output.hpp"
@@ -123,6 +124,7 @@ int run_montecarlo(montecarlo_cli o) {
   const std::vector<output_option> outputs{
       {"--out", o.out}, {"--track", o.track}, {"--report", o.report}};
   refuse_outputs_over_inputs(in, outputs);
+  io::check_output_folder(o.report, "--report");  // drawn after every sample
   std::FILE* const text = summary_stream("montecarlo", outputs, o.json);
   if (!o.report.empty() && !o.replay_text.empty())
     throw input_error(

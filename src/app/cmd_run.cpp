@@ -11,6 +11,7 @@
 #include "app/unit_system.hpp"
 #include "core/entry/trajectory.hpp"
 #include "io/map_output.hpp"
+#include "io/output_path.hpp"
 #include "io/scenario_file.hpp"
 #include "io/streamed_file.hpp"
 #include "io/trajectory_output.hpp"
@@ -36,6 +37,7 @@ int run_scenario(const run_cli& o) {
   const std::vector<output_option> outputs{
       {"--out", o.out}, {"--plot", o.plot}, {"--track", o.track}};
   refuse_outputs_over_inputs(in, outputs);
+  io::check_output_folder(o.plot, "--plot");  // drawn after the run
   std::FILE* const text = summary_stream("run", outputs, o.json);
   std::optional<io::map_format> track_format;
   if (!o.track.empty()) {

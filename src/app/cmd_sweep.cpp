@@ -16,6 +16,7 @@
 #include "core/error.hpp"
 #include "io/design_inputs.hpp"
 #include "io/output_file.hpp"
+#include "io/output_path.hpp"
 #include "io/parallel_for.hpp"
 #include "io/sweep_output.hpp"
 #include "io/sweep_run.hpp"
@@ -56,6 +57,7 @@ int run_sweep(const sweep_cli& o) {
       summary_stream("sweep", {{"--out", o.out}, {"--report", o.report}}, o.json);
   const io::scenario_source source(o.scenario_path, request.overrides);
   refuse_outputs_over_inputs(source.input(), {{"--out", o.out}, {"--report", o.report}});
+  io::check_output_folder(o.report, "--report");  // drawn after every run
   const std::vector<std::vector<double>> points = io::sweep_points(request);
 
   // The points, in parallel; each row stored at its index.

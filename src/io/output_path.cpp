@@ -3,6 +3,9 @@
 #include <fmt/format.h>
 #include <sys/stat.h>
 
+#include <filesystem>
+#include <system_error>
+
 #include "core/error.hpp"
 #include "io/io_errors.hpp"
 #include "io/standard_output.hpp"
@@ -16,6 +19,23 @@ void check_output_path(const std::string& path, std::string_view option_name) {
   }
   if (path.find('\0') != std::string::npos)
     throw usage_error(fmt::format("{}: the file name contains a NUL character", option_name));
+}
+
+void check_output_folder(const std::string& path, std::string_view option_name) {
+  if (path.empty() || is_standard_output(path) || path.find('\0') != std::string::npos)
+    return;
+  std::error_code ec;
+  const std::filesystem::path file(path);
+  if (std::filesystem::is_directory(file, ec)) {
+    throw input_error(fmt::format("{} {} is a folder; give a file name in it", option_name, path));
+  }
+  const std::filesystem::path folder =
+      file.parent_path().empty() ? std::filesystem::path(".") : file.parent_path();
+  if (!std::filesystem::is_directory(folder, ec)) {
+    throw input_error(
+        fmt::format("{} {}: the folder {} does not exist; make it first, or give another path",
+                    option_name, path, folder.string()));
+  }
 }
 
 void input_files::add(const std::string& path, std::string_view what) {

@@ -141,6 +141,19 @@ expect_error montecarlo "$mc" --samples 4 -o - --report "$w/mc.html" -- \
 # Two outputs into one file (the second would replace the first), also through another spelling.
 expect_error run "$scenario" --out "$w/same.svg" --plot "$w/./same.svg" -- \
   "reentry: error: --out $w/same.svg and --plot $w/./same.svg are the same file; give each output a file of its own"
+# A report or figure drawn at the end of the work into a folder that is not there, or onto a
+# folder: refused before the work (the corridor's table and the Monte Carlo's rows came first).
+expect_error corridor "$src/examples/freeflyer-3deg.toml" --vary entry.flight_path_angle --points 3 \
+  --report "$w/none/c.html" -- \
+  "reentry: error: --report $w/none/c.html: the folder $w/none does not exist; make it first, or give another path"
+expect_error montecarlo "$mc" --samples 4 -o "$w/early.csv" --report "$w" -- \
+  "reentry: error: --report $w is a folder; give a file name in it"
+[ -e "$w/early.csv" ] && fail "montecarlo --report onto a folder wrote its rows first"
+expect_error sweep "$scenario" --vary "entry.flight_path_angle=-2deg:-3deg:1deg" --report "$w/none/s.html" -- \
+  "reentry: error: --report $w/none/s.html: the folder $w/none does not exist; make it first, or give another path"
+expect_error run "$scenario" --plot "$w/none/p.png" -- \
+  "reentry: error: --plot $w/none/p.png: the folder $w/none does not exist; make it first, or give another path"
+
 if $plotting; then
 # --format is for -o -: with a file name it must agree with the name.
 expect_error plot "$w/run.csv" -o "$w/sheet.png" --format svg -- \

@@ -32,6 +32,26 @@ TEST(OutputPath, AnEmptyPathIsAUsageErrorNamingTheOption) {
   EXPECT_NO_THROW(check_output_path("trajectory.csv", "--out"));
 }
 
+// A report or figure is drawn after the work: a folder that is not there, or a path that is a
+// folder, is refused before it. A file in an existing folder (also a relative name, in ".") and
+// "-" pass; a file that is not a folder on the way (a/b.html where a is a file) has no folder.
+TEST(OutputPath, AnOutputDrawnLaterNeedsItsFolder) {
+  temporary_folder dir;
+  EXPECT_EQ(error_of([&] { check_output_folder(dir / "none/r.html", "--report"); }),
+            "--report " + (dir / "none/r.html") + ": the folder " + (dir / "none") +
+                " does not exist; make it first, or give another path");
+  EXPECT_EQ(error_of([&] { check_output_folder(dir.path().string(), "--report"); }),
+            "--report " + dir.path().string() + " is a folder; give a file name in it");
+  write_text(dir / "file", "x");
+  EXPECT_CONTAINS(error_of([&] { check_output_folder(dir / "file/r.html", "--plot"); }),
+                  "the folder " + (dir / "file") + " does not exist");
+  EXPECT_THROW(check_output_folder(dir / "none/r.html", "--report"), input_error);
+  EXPECT_NO_THROW(check_output_folder(dir / "r.html", "--report"));
+  EXPECT_NO_THROW(check_output_folder("r.html", "--report"));
+  EXPECT_NO_THROW(check_output_folder("-", "--report"));
+  EXPECT_NO_THROW(check_output_folder("", "--report"));
+}
+
 TEST(OutputPath, TheInputItselfIsRefusedByAnyName) {
   temporary_folder dir;
   const std::string scenario = dir / "s.toml";
