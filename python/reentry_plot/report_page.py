@@ -911,21 +911,34 @@ _CORRIDOR_REASONS = {"skip_out": "a skip-out (not captured)", "max_load": "the l
                      "within": "the end of the search range"}
 
 
+def _unit_suffix(unit):
+    """The text after a number: " deg", or nothing for a key without a unit."""
+    return f" {unit}" if unit else ""
+
+
 def _corridor_words(c, units):
     """The corridor in one sentence (or why there is none), and its CSS class."""
-    key, unit = c["key"], c["unit"]
+    key, unit = c["key"], _unit_suffix(c["unit"])
     if c.get("empty"):
         words = f"The corridor of {key} is empty: no scanned value meets every limit."
-        closest = c.get("closest")
-        if closest:
-            reason = _CORRIDOR_REASONS.get(closest.get("verdict"), closest.get("verdict"))
-            words += f" The closest approach is {number_text(closest['value'])} {unit}, held back by {reason}"
-            if closest.get("excess") is not None:
+        closest = c.get("closest") or {}
+        verdict = closest.get("verdict")
+        if verdict == "skip_out":
+            # The closest is captured runs first: a skip-out closest means none was captured.
+            built = all(p.get("verdict") != "invalid" for p in c.get("scan", []))
+            words += (" None of them is captured: each skips out" +
+                      ("" if built else " or cannot be built") + ".")
+        elif verdict == "invalid":
+            words += f" None of them can be built: {closest.get('message') or ''}"
+        elif verdict:
+            words += (f" The closest approach is {number_text(closest['value'])}{unit}, held back "
+                      f"by {_CORRIDOR_REASONS.get(verdict, verdict)}")
+            if closest.get("excess") is not None and closest["excess"] > 0:
                 words += f" ({closest['excess'] * 100:+.1f}% over it)"
             words += "."
         return "verdict-not-met", words
-    words = (f"{key} from {number_text(c['lower'])} to {number_text(c['upper'])} {unit} "
-             f"(width {number_text(c['width'])} {unit}) is captured and within every limit; "
+    words = (f"{key} from {number_text(c['lower'])} to {number_text(c['upper'])}{unit} "
+             f"(width {number_text(c['width'])}{unit}) is captured and within every limit; "
              f"the lower bound is set by {_CORRIDOR_REASONS.get(c['lower_reason'], c['lower_reason'])}, "
              f"the upper by {_CORRIDOR_REASONS.get(c['upper_reason'], c['upper_reason'])}.")
     if c.get("intervals", 1) > 1:
@@ -951,7 +964,9 @@ def corridor_report(summary_path, out, meta_path=None, title=None):
     (the runs just inside and just outside each), every scanned value, and the results against
     the key with the limits and the corridor drawn."""
     c, meta, units = _summary_and_meta(summary_path, meta_path)
-    key, unit = c["key"], c["unit"]
+    key, unit = c["key"], _unit_suffix(c["unit"])
+    # The key with its unit for headers and axes ("aerodynamics.drag_coefficient" has none).
+    key_label = f"{key} [{c['unit']}]" if c["unit"] else key
     title = title or c.get("scenario") or meta.get("scenario_file") or "Corridor"
     scan = sorted(c.get("scan", []), key=lambda p: p["value"])
     bounds = []
@@ -967,7 +982,7 @@ def corridor_report(summary_path, out, meta_path=None, title=None):
     limits = c.get("limits", {})
 
     cls, words = _corridor_words(c, units)
-    head = (f"<tr><th>{_e(key)} [{_e(unit)}]</th><th>outcome</th><th>verdict</th>" +
+    head = (f"<tr><th>{_e(key_label)}</th><th>outcome</th><th>verdict</th>" +
             "".join(f"<th>{_e(label)} [{_e(units.unit(kind))}]</th>"
                     for _, label, kind, _ in _CORRIDOR_RESULTS) + "<th>load phase</th></tr>")
     bound_rows = "\n".join(
@@ -996,10 +1011,10 @@ def corridor_report(summary_path, out, meta_path=None, title=None):
         limit_rows.append(("heat load", f"<= {units.text('heat_load', limits['max_heat_load_j_m2'])} "
                            f"{units.unit('heat_load')}", ""))
     within = c.get("within") or [None, None]
-    search_rows = [("key", key, ""), ("unit", unit, "the results' unit for the key"),
-                   ("search range", f"{number_text(within[0])} to {number_text(within[1])} {unit}", ""),
+    search_rows = [("key", key, ""), ("unit", c["unit"] or "none", "the results' unit for the key"),
+                   ("search range", f"{number_text(within[0])} to {number_text(within[1])}{unit}", ""),
                    ("coarse scan", f"{c.get('scan_points')} points", ""),
-                   ("bisection tolerance", f"{number_text(c.get('tolerance'))} {unit}", ""),
+                   ("bisection tolerance", f"{number_text(c.get('tolerance'))}{unit}", ""),
                    ("runs", str(c.get("runs")), "")] + limit_rows
     search_table = '<table id="search">\n' + "\n".join(
         f'<tr data-key="{_e(n)}"><th>{_e(n)}</th><td>{_e(v)}</td><td>{_e(note)}</td></tr>'
@@ -1028,7 +1043,7 @@ def corridor_report(summary_path, out, meta_path=None, title=None):
             if limit is not None:
                 ax.axhline(units.value(kind, limit), color="C3", ls="--", lw=1.2,
                            label=f"limit {units.text(kind, limit)} {units.unit(kind)}")
-            ax.set_xlabel(f"{key} [{unit}]")
+            ax.set_xlabel(key_label)
             ax.set_ylabel(f"{label} [{units.unit(kind)}]")
             ax.set_title(f"{label.capitalize()} vs {key}", fontsize=11)
             ax.grid(True, alpha=0.3)
@@ -1037,11 +1052,11 @@ def corridor_report(summary_path, out, meta_path=None, title=None):
         inside = sum(p.get("verdict") == "inside" for p in data)
         colours = [f"{n} inside the corridor in blue" for n in [inside] if n] + \
                   [f"{n} outside in red" for n in [len(data) - inside] if n]
-        alt = (f"The {label} [{units.unit(kind)}] against {key} [{unit}] at the {len(data)} "
+        alt = (f"The {label} [{units.unit(kind)}] against {key_label} at the {len(data)} "
                f"scanned values, from {number_text(min(values))} to {number_text(max(values))}, "
                + " and ".join(colours))
         if not c.get("empty"):
-            alt += (f"; the corridor, {number_text(c['lower'])} to {number_text(c['upper'])} "
+            alt += (f"; the corridor, {number_text(c['lower'])} to {number_text(c['upper'])}"
                     f"{unit}, shaded")
         if limit is not None:
             alt += f"; the {units.text(kind, limit)} {units.unit(kind)} limit as a dashed line"
@@ -1062,7 +1077,7 @@ def corridor_report(summary_path, out, meta_path=None, title=None):
 <p id="corridor" class="{cls}">{_e(words)}</p>
 {phase_note}{bounds_table}
 <h2>Figures</h2>
-{_figures_html(figures)}
+{_figures_html(figures) if figures else '<p class="note">No scanned value was flown: nothing to draw.</p>'}
 <h2>Scanned values</h2>
 {scan_table}
 {_FOOTER.replace("reentry report", "reentry corridor --report")}"""

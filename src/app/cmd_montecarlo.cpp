@@ -124,7 +124,6 @@ int run_montecarlo(montecarlo_cli o) {
   const std::vector<output_option> outputs{
       {"--out", o.out}, {"--track", o.track}, {"--report", o.report}};
   refuse_outputs_over_inputs(in, outputs);
-  io::check_output_folder(o.report, "--report");  // drawn after every sample
   std::FILE* const text = summary_stream("montecarlo", outputs, o.json);
   if (!o.report.empty() && !o.replay_text.empty())
     throw input_error(
@@ -134,6 +133,7 @@ int run_montecarlo(montecarlo_cli o) {
     throw input_error(
         "--report reads the samples' rows back from their file: with --out - they go to standard "
         "output instead; give --out a file name, or leave it out");
+  io::check_output_folder(o.report, "--report");  // drawn after every sample
   // The report reads the per-sample CSV: without --out, it goes to a temporary folder.
   std::optional<temporary_directory> report_dir;
   const bool rows_asked = !o.out.empty();

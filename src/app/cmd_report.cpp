@@ -12,6 +12,7 @@
 #include "app/unit_system.hpp"
 #include "core/entry/trajectory.hpp"
 #include "io/output_file.hpp"
+#include "io/output_path.hpp"
 #include "io/scenario_file.hpp"
 #include "io/standard_output.hpp"
 #include "io/trajectory_output.hpp"
@@ -33,6 +34,7 @@ int make_report(const report_cli& o, const std::vector<std::string>& argv) {
     overrides.push_back(io::parse_override(text));
   const io::scenario_input in = io::load_scenario(o.scenario_path, overrides);
   refuse_outputs_over_inputs(in, {{"-o", o.out}});
+  io::check_output_folder(o.out, "-o");  // drawn after the run
   const scenario& s = in.s;
   const trajectory_result r = run_trajectory(s);
   const temporary_directory dir;

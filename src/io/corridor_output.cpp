@@ -104,7 +104,9 @@ std::string phase_limit_text(const corridor_request& q, const analysis::corridor
       "the {} ({}) breaks the {:g} g load limit at every value scanned whose entry is within the "
       "limits ({} of {}){}; --phase entry judges the entry alone",
       p.phase, load, q.limits.max_load_g.value_or(0.0), p.points, q.options.scan_points,
-      p.independent ? fmt::format(": the same at each, it does not depend on {}", q.key.key) : "");
+      p.independent && p.points > 1
+          ? fmt::format(": the same at each, it does not depend on {}", q.key.key)
+          : "");
 }
 
 }  // namespace
@@ -171,10 +173,17 @@ std::string corridor_text(const corridor_request& q, const corridor_result& r,
     if (r.phase_limit)
       out += "\n  " + phase_limit_text(q, *r.phase_limit);
     if (r.closest) {
-      out += fmt::format("\n  closest approach: {}{} ({}, excess {:+.1f}%): {}",
-                         exact_number(r.closest->value), unit, to_string(r.closest->verdict),
-                         std::isfinite(r.closest->excess) ? r.closest->excess * 100.0 : 0.0,
-                         point_text(*r.closest, h));
+      // The excess is over the limit that holds the value back; a skip-out or an invalid value
+      // has none (its excess is the load's margin, or not computed).
+      const corridor_reason v = r.closest->verdict;
+      const bool over_a_limit = v == corridor_reason::max_load ||
+                                v == corridor_reason::max_heat_flux ||
+                                v == corridor_reason::max_heat_load;
+      const std::string excess = over_a_limit && std::isfinite(r.closest->excess)
+                                     ? fmt::format(", excess {:+.1f}%", r.closest->excess * 100.0)
+                                     : "";
+      out += fmt::format("\n  closest approach: {}{} ({}{}): {}", exact_number(r.closest->value),
+                         unit, to_string(v), excess, point_text(*r.closest, h));
     }
     out += fmt::format(
         "\n  (a corridor narrower than the scan spacing {:g}{} could be missed: narrow --within or "

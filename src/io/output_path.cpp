@@ -2,9 +2,11 @@
 
 #include <fmt/format.h>
 #include <sys/stat.h>
+#include <unistd.h>
 
+#include <cerrno>
+#include <cstring>
 #include <filesystem>
-#include <system_error>
 
 #include "core/error.hpp"
 #include "io/io_errors.hpp"
@@ -24,17 +26,33 @@ void check_output_path(const std::string& path, std::string_view option_name) {
 void check_output_folder(const std::string& path, std::string_view option_name) {
   if (path.empty() || is_standard_output(path) || path.find('\0') != std::string::npos)
     return;
-  std::error_code ec;
-  const std::filesystem::path file(path);
-  if (std::filesystem::is_directory(file, ec)) {
+  if (path.back() == '/')
+    throw input_error(fmt::format("{} {} ends in /; give a file name", option_name, path));
+  struct stat st {};
+  if (::stat(path.c_str(), &st) == 0 && S_ISDIR(st.st_mode)) {
     throw input_error(fmt::format("{} {} is a folder; give a file name in it", option_name, path));
   }
-  const std::filesystem::path folder =
-      file.parent_path().empty() ? std::filesystem::path(".") : file.parent_path();
-  if (!std::filesystem::is_directory(folder, ec)) {
+  const std::string parent = std::filesystem::path(path).parent_path().string();
+  const std::string folder = parent.empty() ? "." : parent;
+  if (::stat(folder.c_str(), &st) != 0) {
+    const int error = errno;
+    if (error == ENOENT) {
+      throw input_error(
+          fmt::format("{} {}: the folder {} does not exist; make it first, or give another path",
+                      option_name, path, folder));
+    }
+    throw input_error(fmt::format("{} {}: the folder {} cannot be reached: {}", option_name, path,
+                                  folder, std::strerror(error)));
+  }
+  if (!S_ISDIR(st.st_mode)) {
     throw input_error(
-        fmt::format("{} {}: the folder {} does not exist; make it first, or give another path",
-                    option_name, path, folder.string()));
+        fmt::format("{} {}: {} is not a folder; give another path", option_name, path, folder));
+  }
+  // (Root may write anywhere access() says it can; a read-only file system still fails at the
+  // end, saying why.)
+  if (::access(folder.c_str(), W_OK | X_OK) != 0) {
+    throw input_error(fmt::format("{} {}: the folder {} is not writable: {}", option_name, path,
+                                  folder, std::strerror(errno)));
   }
 }
 

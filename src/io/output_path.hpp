@@ -15,9 +15,11 @@ namespace reentry::io {
 void check_output_path(const std::string& path, std::string_view option_name);
 
 // For an output written only at the end of the work (a report or a figure drawn after a Monte
-// Carlo): throws input_error "OPTION PATH is a folder; give a file name in it" or "OPTION PATH:
-// the folder DIR does not exist; make it first, or give another path" now rather than after the
-// work. "-", an empty path and one with a NUL pass (check_output_path reports those).
+// Carlo): throws input_error now rather than after the work when `path` ends in /, is a folder
+// ("OPTION PATH is a folder; give a file name in it"), or its folder does not exist ("OPTION
+// PATH: the folder DIR does not exist; make it first, or give another path"), cannot be reached,
+// is not a folder or is not writable (access(2)). "-", an empty path and one with a NUL pass
+// (check_output_path reports those).
 void check_output_folder(const std::string& path, std::string_view option_name);
 
 // The files a command reads, known by device and inode (stat, following symbolic links) rather

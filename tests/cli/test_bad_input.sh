@@ -40,32 +40,51 @@ expect() {
   echo "ok   $name: $(head -c 200 "$tmp/err" | tr -d '\n' | LC_ALL=C tr -c '[:print:]' '?')"
 }
 
-# expect_unreadable NAME FILE PATTERN... -- COMMAND...: FILE made unreadable (chmod 000) must be
-# refused like any bad input. root reads a chmod 000 file anyway, so as root the command runs as
-# the user nobody (setpriv, util-linux), the file's directories opened to it; without setpriv the
-# case is skipped and says so.
+# as_nobody_if_root NAME DIR...: root reads a chmod 000 file and writes a chmod 555 folder anyway,
+# so as root a permission case runs as the user nobody (setpriv, util-linux), DIRs opened to it:
+# sets run_as, or (without setpriv, or where nobody cannot run the program) says the case NAME is
+# skipped and returns 1.
 skipped=0
 run_as=()  # a prefix for the command expect runs
+as_nobody_if_root() {
+  local name="$1"
+  shift
+  [ "$(id -u)" -eq 0 ] || return 0
+  if ! command -v setpriv >/dev/null; then
+    echo "skip $name: running as root without setpriv"
+    skipped=$((skipped + 1))
+    return 1
+  fi
+  chmod 755 "$tmp" "$@"
+  if ! setpriv --reuid=65534 --regid=65534 --clear-groups "$reentry" --help >/dev/null 2>&1; then
+    echo "skip $name: running as root, and the user nobody cannot run $reentry"
+    skipped=$((skipped + 1))
+    return 1
+  fi
+  run_as=(setpriv --reuid=65534 --regid=65534 --clear-groups)
+}
+
+# expect_unreadable NAME FILE PATTERN... -- COMMAND...: FILE made unreadable (chmod 000) must be
+# refused like any bad input.
 expect_unreadable() {
   local name="$1" file="$2"
   shift 2
-  if [ "$(id -u)" -eq 0 ]; then
-    if ! command -v setpriv >/dev/null; then
-      echo "skip $name: running as root without setpriv"
-      skipped=$((skipped + 1))
-      return
-    fi
-    chmod 755 "$tmp" "$(dirname "$file")"
-    if ! setpriv --reuid=65534 --regid=65534 --clear-groups "$reentry" --help >/dev/null 2>&1; then
-      echo "skip $name: running as root, and the user nobody cannot run $reentry"
-      skipped=$((skipped + 1))
-      return
-    fi
-    run_as=(setpriv --reuid=65534 --regid=65534 --clear-groups)
-  fi
+  as_nobody_if_root "$name" "$(dirname "$file")" || return 0
   chmod 000 "$file"
   expect "$name" "$@"
   chmod 644 "$file"
+  run_as=()
+}
+
+# expect_unwritable NAME FOLDER PATTERN... -- COMMAND...: a report into FOLDER made read-only
+# (chmod 555) is refused before the work.
+expect_unwritable() {
+  local name="$1" folder="$2"
+  shift 2
+  as_nobody_if_root "$name" "$folder" || return 0
+  chmod 555 "$folder"
+  expect "$name" "$@"
+  chmod 755 "$folder"
   run_as=()
 }
 
@@ -258,6 +277,16 @@ expect "legacy: DEN.DAT negative density" "den_negative/DEN.DAT:3" "base density
   "must be positive" -- leg "$d"
 d=$(legacy_dir den_zero) && den_column 3 0. >"$d/DEN.DAT"
 expect "legacy: DEN.DAT zero density" "den_zero/DEN.DAT:3" "base density 0 must be positive" -- leg "$d"
+
+# --- a report drawn after the work, into a folder that cannot take it -----------------------
+mkdir "$tmp/ro"
+expect_unwritable "corridor: --report into a read-only folder" "$tmp/ro" \
+  "--report $tmp/ro/c.html: the folder $tmp/ro is not writable: Permission denied" -- \
+  "$reentry" corridor "$capsule" --vary entry.flight_path_angle --points 3 --report "$tmp/ro/c.html"
+expect "montecarlo: --report under a file" "--report $tmp/empty.toml/r.html: $tmp/empty.toml is not a folder" -- \
+  "$reentry" montecarlo "$src/examples/freeflyer-montecarlo.toml" --samples 2 --report "$tmp/empty.toml/r.html"
+expect "sweep: --report ending in /" "--report $tmp/new/ ends in /; give a file name" -- \
+  "$reentry" sweep "$capsule" --vary "entry.flight_path_angle=-2deg:-3deg:1deg" --report "$tmp/new/"
 
 echo "test_bad_input: $cases cases, $failures failures, $skipped skipped"
 [ "$failures" -eq 0 ]

@@ -85,6 +85,14 @@ check "$work/e.json" 'j["empty"] is True and j["lower"] is None and j["upper"] i
 check "$work/e.json" 'j["closest"] is not None and j["closest"]["verdict"] == "max_load"' "closest approach"
 "$reentry" corridor "$freeflyer" --vary entry.flight_path_angle --max-load 0.5g "${coarse[@]}" >"$work/text"
 grep -q "EMPTY" "$work/text" && grep -q "closest approach" "$work/text" || fail "empty: $(cat "$work/text")"
+# The excess is shown over a limit (0.5 g: the closest value's load over it), not for a skip-out,
+# whose excess is the load's margin below the limit (1 to -0.5 deg: none is captured).
+grep -Eq "closest approach: .* \(max_load, excess \+[0-9.]+%\)" "$work/text" ||
+  fail "empty, the excess over the load limit: $(cat "$work/text")"
+"$reentry" corridor "$freeflyer" --vary entry.flight_path_angle --within=1deg:-0.5deg --points 4 \
+  --set 'stop.altitude="10000 ft"' >"$work/skips"
+grep -q "closest approach: 0 deg (skip_out): " "$work/skips" && ! grep -q "excess" "$work/skips" ||
+  fail "empty, every value a skip-out: $(cat "$work/skips")"
 
 # Limits by phase (issue 15). The Freeflyer's entry peaks are 2.2-2.9 g over its corridor (2.868 g
 # at -3 deg: the engine's thesis-case value, tests/validation/test_trajectory_thesis_cases.cpp),
@@ -103,14 +111,20 @@ check "$work/p_entry.json" 'j["lower_bound"]["inside"]["load_phase"] == "entry" 
   "--phase entry: the entry's load is judged"
 check "$work/p_entry.json" 'abs(j["lower_bound"]["inside"]["max_load_g"] - 3.496) < 0.001' \
   "--phase entry: the flight's peak is still the opening's"
+# (17 points, so that two values' entries are within 3 g, -1.72 and -2.94 deg: "the same at each"
+# needs more than one; with one the note does not say it.)
 "$reentry" corridor "$freeflyer" --vary entry.flight_path_angle --max-load 3g --phase all \
-  "${coarse[@]}" --json >"$work/p_all.json"
+  --set integrator.relative_tolerance=1e-6 --points 17 --tolerance 0.05 --json >"$work/p_all.json"
 check "$work/p_all.json" 'j["empty"] is True and j["phase"] == "all" and j["phase_limit"] is not None' \
   "--phase all: empty, explained"
 check "$work/p_all.json" 'j["phase_limit"]["phase"] == "main opening" and j["phase_limit"]["independent"] and abs(j["phase_limit"]["max_load_g"] - 3.496) < 0.001' \
   "--phase all: the main's opening, the same at each value"
-check "$work/p_all.json" '"main opening (3.50 g)" in j["phase_limit"]["note"] and "does not depend on entry.flight_path_angle" in j["phase_limit"]["note"]' \
+check "$work/p_all.json" '"main opening (3.50 g)" in j["phase_limit"]["note"] and "(2 of 17): the same at each, it does not depend on entry.flight_path_angle" in j["phase_limit"]["note"]' \
   "--phase all: the note"
+"$reentry" corridor "$freeflyer" --vary entry.flight_path_angle --max-load 3g --phase all \
+  "${coarse[@]}" --json >"$work/p_one.json"
+check "$work/p_one.json" '"(1 of 9); --phase entry" in j["phase_limit"]["note"] and "the same at each" not in j["phase_limit"]["note"]' \
+  "--phase all: one value within, no claim it is the same at each"
 "$reentry" corridor "$freeflyer" --vary entry.flight_path_angle --max-load 3g "${coarse[@]}" >"$work/p_text"
 [ "$(grep -c "the main opening (3.50 g) breaks the 3 g load limit at every value scanned" "$work/p_text")" = 1 ] ||
   fail "the one-line explanation: $(cat "$work/p_text")"

@@ -162,7 +162,7 @@ expect_error plot "$w/run.csv" -o "$w/sheet.png" --format svg -- \
 expect_error plot "$w/run.csv" -o "$w/none/sheet.png" -- \
   "reentry: error: cannot write the figure $w/none/sheet.png: No such file or directory"
 expect_error report "$scenario" -o "$w/none/r.html" -- \
-  "reentry: error: cannot write the report $w/none/r.html: No such file or directory"
+  "reentry: error: -o $w/none/r.html: the folder $w/none does not exist; make it first, or give another path"
 expect_error compare "$w/run.csv" "$w/run.csv" -o - --json -- \
   "reentry: error: --json and -o - both write to standard output; give the figure a file name, or leave out --json (the text then goes to standard error)"
 expect_error plot "$w/run.csv" -o "$w/sheet.txt" -- \

@@ -375,6 +375,38 @@ def test_corridor_report_at_the_end_of_the_range(cli_json, tmp_path):
     assert lowest and _equal_to_printed_digits(lowest.group(1), low), load_alt
 
 
+def test_corridor_report_of_an_empty_corridor(cli_json, tmp_path):
+    # Under 3 g the Freeflyer's corridor is empty (docs/design-tools.md, item 6): the main
+    # opening's 3.50 g breaks the limit at every value whose entry is within it. The page says
+    # what holds the closest value back and by how much (its --json excess), and the phase line.
+    scenario = os.path.join(EXAMPLES, "freeflyer-3deg.toml")
+    page = tmp_path / "empty.html"
+    c = cli_json("corridor", scenario, "--vary", "entry.flight_path_angle", "--max-load", "3g",
+                 "--within=-1deg:-3deg", "--points", "3", "--json", "--report", str(page))
+    assert c["empty"] and c["closest"]["verdict"] == "max_load" and c["phase_limit"]
+    dom = _render(page, tmp_path)
+    _check_page(dom)
+    words = dom.ids["corridor"]
+    assert "held back by the load limit" in words, words
+    over = re.search(r"\(([+-][0-9.]+)% over it\)", words)
+    assert over and abs(float(over.group(1)) - 100 * c["closest"]["excess"]) <= 0.05, words
+    assert number_in(words, c["closest"]["value"]), words
+    note = c["phase_limit"]["note"]
+    assert dom.ids["phase-limit"].strip() == note[0].upper() + note[1:] + ".", dom.ids["phase-limit"]
+    assert "bounds" not in dom.tables
+    # From 1 to -0.5 deg nothing is captured: 1 and 0.5 deg cannot be built, 0 and -0.5 deg skip
+    # out. No "over it": a skip-out's excess is the load's margin, not a limit's excess.
+    page = tmp_path / "skips.html"
+    c = cli_json("corridor", scenario, "--vary", "entry.flight_path_angle", "--within=1deg:-0.5deg",
+                 "--points", "4", "--set", 'stop.altitude="10000 ft"', "--json", "--report", str(page))
+    assert c["empty"] and c["closest"]["verdict"] == "skip_out" and c["closest"]["excess"] < 0
+    dom = _render(page, tmp_path)
+    _check_page(dom)
+    words = dom.ids["corridor"]
+    assert words.endswith("None of them is captured: each skips out or cannot be built."), words
+    assert "over it" not in words and "phase-limit" not in dom.ids
+
+
 def test_number_text_rule():
     # The rule of docs/report.md, "Numbers": at most 6 significant digits, no -0, 0 below 1e-9 of
     # the scale, positional from 1e-4 to 10^6.

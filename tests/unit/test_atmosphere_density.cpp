@@ -128,6 +128,43 @@ TEST(AtmosphereDensity, ScaledThesisContinuesLayersAndSegments) {
           .continues_layers());
 }
 
+// The relative step of the density across z: from just below to just above (2 um apart, over
+// which a smooth density changes by 3e-10 at a 7 km scale height).
+double density_step(const atmosphere_model& model, double z) {
+  const double below = model.density(z - 1e-6), above = model.density(z + 1e-6);
+  return std::abs(above - below) / below;
+}
+
+// jumps_m lists the breakpoints where the density itself jumps, and only those: a peak there is
+// the model's step (trajectory.cpp). The thesis's DEN.DAT layers do not meet (0.14-0.55% at a
+// base, Moss 1991 Appendix C; 3.1% where the curve fit starts at 360,000 ft); the exponential
+// above 500,000 ft starts with the fit's value and slope; US 1976 and a density factor's points
+// are continuous.
+TEST(AtmosphereDensity, JumpsAreWhereTheDensityJumps) {
+  const auto thesis = std::make_shared<thesis_atmosphere>();
+  const std::vector<double> breakpoints = thesis->breakpoints_m();
+  const std::vector<double> jumps = thesis->jumps_m();
+  ASSERT_EQ(jumps.size() + 1, breakpoints.size());
+  EXPECT_EQ(breakpoints.back(), 500000.0 * units::ft);
+  for (std::size_t i = 0; i < jumps.size(); ++i) {
+    EXPECT_EQ(jumps[i], breakpoints[i]);
+    EXPECT_GT(density_step(*thesis, jumps[i]), 1e-3) << jumps[i];
+  }
+  EXPECT_LT(density_step(*thesis, breakpoints.back()), 1e-9);
+  // US 1976 is continuous but for its upper part's joins, far below the thesis's steps: 8.1e-6
+  // at 86 km, 1.1e-6 at 110 km, 3.0e-7 at 150 km (measured; the upper densities integrate the
+  // standard's diffusion equations from 86 km: us1976.hpp).
+  const us1976_atmosphere us;
+  EXPECT_TRUE(us.jumps_m().empty());
+  for (double b : us.breakpoints_m())
+    EXPECT_LT(density_step(us, b), 1e-5) << "at " << b;
+  // A factor's points are kinks: the scaled model's jumps are the inner model's.
+  const scaled_atmosphere scaled(thesis,
+                                 density_factor_profile{{0.0, 50e3, 100e3}, {1.0, 1.2, 0.9}});
+  EXPECT_EQ(scaled.jumps_m(), jumps);
+  EXPECT_LT(density_step(scaled, 100e3), 1e-9);
+}
+
 TEST(AtmosphereDensity, ThesisWithACustomTableIsSample) {
   // Rows of a user's DEN table: the precomputed constants come from them, not the built-in copy.
   std::vector<thesis_density_layer> rows(builtin_den_dat().begin(), builtin_den_dat().end());

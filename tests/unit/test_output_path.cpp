@@ -34,7 +34,7 @@ TEST(OutputPath, AnEmptyPathIsAUsageErrorNamingTheOption) {
 
 // A report or figure is drawn after the work: a folder that is not there, or a path that is a
 // folder, is refused before it. A file in an existing folder (also a relative name, in ".") and
-// "-" pass; a file that is not a folder on the way (a/b.html where a is a file) has no folder.
+// "-" pass. (The read-only folder: cli.test_bad_input, as the user nobody where run as root.)
 TEST(OutputPath, AnOutputDrawnLaterNeedsItsFolder) {
   temporary_folder dir;
   EXPECT_EQ(error_of([&] { check_output_folder(dir / "none/r.html", "--report"); }),
@@ -43,8 +43,16 @@ TEST(OutputPath, AnOutputDrawnLaterNeedsItsFolder) {
   EXPECT_EQ(error_of([&] { check_output_folder(dir.path().string(), "--report"); }),
             "--report " + dir.path().string() + " is a folder; give a file name in it");
   write_text(dir / "file", "x");
-  EXPECT_CONTAINS(error_of([&] { check_output_folder(dir / "file/r.html", "--plot"); }),
-                  "the folder " + (dir / "file") + " does not exist");
+  EXPECT_EQ(error_of([&] { check_output_folder(dir / "file/r.html", "--plot"); }),
+            "--plot " + (dir / "file/r.html") + ": " + (dir / "file") +
+                " is not a folder; give another path");
+  // A name ending in / would be a folder: creating it would not help.
+  EXPECT_EQ(error_of([&] { check_output_folder(dir / "none/", "--report"); }),
+            "--report " + (dir / "none/") + " ends in /; give a file name");
+  // Beyond a file on the way, the folder cannot be reached (ENOTDIR).
+  EXPECT_EQ(error_of([&] { check_output_folder(dir / "file/sub/r.html", "--report"); }),
+            "--report " + (dir / "file/sub/r.html") + ": the folder " + (dir / "file/sub") +
+                " cannot be reached: Not a directory");
   EXPECT_THROW(check_output_folder(dir / "none/r.html", "--report"), input_error);
   EXPECT_NO_THROW(check_output_folder(dir / "r.html", "--report"));
   EXPECT_NO_THROW(check_output_folder("r.html", "--report"));

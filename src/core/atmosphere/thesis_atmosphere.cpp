@@ -182,4 +182,10 @@ std::vector<double> thesis_atmosphere::breakpoints_m() const {
   return out;
 }
 
+std::vector<double> thesis_atmosphere::jumps_m() const {
+  std::vector<double> out = breakpoints_m();
+  out.pop_back();  // the top, a kink only
+  return out;
+}
+
 }  // namespace reentry

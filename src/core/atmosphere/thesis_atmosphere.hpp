@@ -110,9 +110,10 @@ class thesis_atmosphere final : public atmosphere_model {
   [[nodiscard]] std::string name() const override { return "thesis"; }
   [[nodiscard]] altitude_range valid_range() const override;
   [[nodiscard]] std::vector<double> breakpoints_m() const override;
-  // Every breakpoint: DEN.DAT's layers do not meet (the density falls by up to 0.55% across a
-  // base); the curve fit's and the top's are counted with them.
-  [[nodiscard]] std::vector<double> jumps_m() const override { return breakpoints_m(); }
+  // Every breakpoint but the top: DEN.DAT's layers do not meet (the density falls by up to 0.55%
+  // across a base), nor do the table and the curve fit at 360,000 ft (3.1%); the exponential
+  // above 500,000 ft starts with the fit's value and slope.
+  [[nodiscard]] std::vector<double> jumps_m() const override;
   // Each DEN.DAT row's equation, the curve fit and the exponential above 500,000 ft continued
   // past their ends (thesis_density_slug_ft3 on a one-row table gives the same for a row).
   [[nodiscard]] double density_continued(double altitude_m,
