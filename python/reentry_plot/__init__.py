@@ -17,7 +17,9 @@ import io
 import json
 import math
 import os
+import stat
 import sys
+import tempfile
 
 import matplotlib
 
@@ -314,6 +316,40 @@ def figure_format(out, fmt=None):
     return ext[1:]
 
 
+def write_output(out, write, what):
+    """Calls write(path) to make the file `out`. A FIFO, a device or any other file that is not a
+    regular one is written directly: a file renamed over it would replace it (as root, over
+    /dev/null). Anything else is written to a unique temporary in its folder, created exclusively
+    (no link followed), given the permissions a new file gets, and renamed over `out`, so that no
+    half-written file is left under its name; the temporary is removed on failure. An OSError
+    becomes PlotError "cannot write the WHAT OUT: REASON"."""
+    try:
+        try:
+            existing = os.stat(out)
+        except FileNotFoundError:
+            existing = None
+        if existing is not None and not stat.S_ISREG(existing.st_mode):
+            write(out)
+            return
+        fd, tmp = tempfile.mkstemp(dir=os.path.dirname(out) or ".",
+                                   prefix="." + os.path.basename(out) + ".")
+        try:
+            os.close(fd)
+            umask = os.umask(0)
+            os.umask(umask)
+            os.chmod(tmp, 0o666 & ~umask)
+            write(tmp)
+            os.replace(tmp, out)
+        except BaseException:
+            try:
+                os.unlink(tmp)
+            except OSError:
+                pass
+            raise
+    except OSError as e:
+        raise PlotError(f"cannot write the {what} {out}: {e.strerror or e}") from None
+
+
 def refuse_terminal(out):
     """A figure is binary: written to a terminal it would only garble the screen."""
     if out == "-" and sys.stdout.isatty():
@@ -322,8 +358,8 @@ def refuse_terminal(out):
 
 
 def save(fig, out, fmt=None):
-    """Writes the figure to `out` through a temporary file renamed over it (no half-written
-    figure is left under its name), or to standard output for `-`."""
+    """Writes the figure to `out` (write_output: through a temporary renamed over it, or directly
+    to a FIFO or device), or to standard output for `-`."""
     kind = figure_format(out, fmt)
     if out == "-":
         refuse_terminal(out)
@@ -333,14 +369,17 @@ def save(fig, out, fmt=None):
         sys.stdout.buffer.write(buf.getvalue())
         sys.stdout.flush()
         return
-    tmp = out + ".tmp." + kind
+    # Drawn in memory first: a FIFO cannot seek, as the PNG writer may.
+    buf = io.BytesIO()
     try:
-        fig.savefig(tmp, dpi=110, format=kind)
-        os.replace(tmp, out)
-    except OSError as e:
-        raise PlotError(f"cannot write the figure {out}: {e.strerror}") from None
+        fig.savefig(buf, dpi=110, format=kind)
     finally:
         plt.close(fig)
+
+    def write(path):
+        with open(path, "wb") as f:
+            f.write(buf.getvalue())
+    write_output(out, write, "figure")
 
 
 def plot(path, out, title=None, fmt=None):

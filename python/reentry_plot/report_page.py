@@ -16,7 +16,8 @@ import matplotlib.pyplot as plt
 import numpy as np
 
 from . import (FOOTPRINT_RADIUS_M, PlotError, _footprint, _histogram, _montecarlo_columns,
-               _mark_events, _NOT_FLOWN, _png_data_uri, draw_panel, read_table, trajectory_panels)
+               _mark_events, _NOT_FLOWN, _png_data_uri, draw_panel, read_table, trajectory_panels,
+               write_output)
 
 # A value whose magnitude is below NOISE_FLOOR times its quantity's scale is printed as 0: a
 # scale is the largest magnitude of a table column, or for a single result its unit's typical
@@ -179,18 +180,17 @@ def _quantity_name(key):
 
 
 def _write(out, page):
-    """The page to `out` through a temporary file renamed over it, or to standard output for -."""
+    """The page to `out` (write_output: through a temporary renamed over it, or directly to a
+    FIFO or device), or to standard output for -."""
     if out == "-":
         sys.stdout.write(page)
         sys.stdout.flush()
         return
-    tmp = out + ".tmp"
-    try:
-        with open(tmp, "w", encoding="utf-8") as f:
+
+    def write(path):
+        with open(path, "w", encoding="utf-8") as f:
             f.write(page)
-        os.replace(tmp, out)
-    except OSError as e:
-        raise PlotError(f"cannot write the report {out}: {e.strerror}") from None
+    write_output(out, write, "report")
 
 
 def _provenance(meta, kind):

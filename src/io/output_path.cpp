@@ -29,8 +29,14 @@ void check_output_folder(const std::string& path, std::string_view option_name) 
   if (path.back() == '/')
     throw input_error(fmt::format("{} {} ends in /; give a file name", option_name, path));
   struct stat st {};
-  if (::stat(path.c_str(), &st) == 0 && S_ISDIR(st.st_mode)) {
-    throw input_error(fmt::format("{} {} is a folder; give a file name in it", option_name, path));
+  if (::stat(path.c_str(), &st) == 0) {
+    if (S_ISDIR(st.st_mode)) {
+      throw input_error(
+          fmt::format("{} {} is a folder; give a file name in it", option_name, path));
+    }
+    // A FIFO or a device is written directly, not through a temporary in its folder.
+    if (!S_ISREG(st.st_mode))
+      return;
   }
   const std::string parent = std::filesystem::path(path).parent_path().string();
   const std::string folder = parent.empty() ? "." : parent;

@@ -18,8 +18,9 @@ void check_output_path(const std::string& path, std::string_view option_name);
 // Carlo): throws input_error now rather than after the work when `path` ends in /, is a folder
 // ("OPTION PATH is a folder; give a file name in it"), or its folder does not exist ("OPTION
 // PATH: the folder DIR does not exist; make it first, or give another path"), cannot be reached,
-// is not a folder or is not writable (access(2)). "-", an empty path and one with a NUL pass
-// (check_output_path reports those).
+// is not a folder or is not writable (access(2)). "-", an existing file that is not a regular one
+// (a FIFO, a device: written directly), an empty path and one with a NUL pass (check_output_path
+// reports those).
 void check_output_folder(const std::string& path, std::string_view option_name);
 
 // The files a command reads, known by device and inode (stat, following symbolic links) rather

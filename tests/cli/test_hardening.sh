@@ -77,6 +77,39 @@ rows=$(grep -cv '^#' "$w/piped.csv")
   fail "the FIFO's reader got $rows lines"
 
 # Device nodes of our own: /dev/null's (1,3) and /dev/full's (1,7) numbers, in $w.
+# A report and a figure (drawn by reentry_plot) into a FIFO or a device: written through too. They
+# were written to NAME.tmp renamed over NAME, which replaced a FIFO by a regular file, and as root
+# a device node. (Skipped where the build has no reentry_plot: -DREENTRY_PYTHON=OFF.)
+if "$reentry" report "$capsule" -o "$w/probe.html" >/dev/null 2>&1; then
+  mkfifo "$w/page"
+  timeout 60 cat "$w/page" >"$w/page.html" &
+  reader=$!
+  expect 0 "report -o FIFO" -- report "$capsule" -o "$w/page"
+  wait "$reader"
+  [ -p "$w/page" ] && grep -q "</html>" "$w/page.html" && ok "report: the FIFO stays, its reader got the page" ||
+    fail "report -o FIFO: $([ -p "$w/page" ] || echo replaced), $(wc -c <"$w/page.html") bytes read"
+  mkfifo "$w/figure.png"
+  timeout 60 cat "$w/figure.png" >"$w/figure_read.png" &
+  reader=$!
+  expect 0 "run --plot FIFO.png" -- run "$capsule" --plot "$w/figure.png"
+  wait "$reader"
+  [ -p "$w/figure.png" ] && [ "$(head -c 4 "$w/figure_read.png" | od -An -tx1 | tr -d ' \n')" = 89504e47 ] &&
+    ok "run --plot: the FIFO stays, its reader got a PNG" || fail "run --plot FIFO.png"
+  if mknod "$w/page_null" c 1 3 2>/dev/null; then
+    expect 0 "report -o a null device" -- report "$capsule" -o "$w/page_null"
+    [ -c "$w/page_null" ] && ok "report: the null device is still a device" ||
+      fail "report: the null device was replaced"
+  fi
+  # No temporary is left beside a report written the usual way, and it has a new file's mode
+  # (0666 less the umask; the temporary is made 0600).
+  ls -A "$w" | grep -q '^\.probe\.html\.' && fail "a report's temporary was left: $(ls -A "$w")"
+  (umask 022 && "$reentry" report "$capsule" -o "$w/mode.html" >/dev/null 2>&1)
+  [ "$(stat -c %a "$w/mode.html")" = 644 ] && ok "a report's mode is 644 under umask 022" ||
+    fail "a report's mode: $(stat -c %a "$w/mode.html")"
+else
+  echo "skip report and figure FIFO cases: no reentry_plot beside this build"
+fi
+
 if mknod "$w/null" c 1 3 2>/dev/null && mknod "$w/full" c 1 7 2>/dev/null &&
   mknod "$w/zero" c 1 5 2>/dev/null; then
   expect 0 "run --out a null device" -- run "$capsule" --out "$w/null"
