@@ -316,29 +316,31 @@ def figure_format(out, fmt=None):
     return ext[1:]
 
 
-def write_output(out, write, what):
-    """Calls write(path) to make the file `out`. A FIFO, a device or any other file that is not a
+def write_output(out, data, what):
+    """Writes the bytes `data` to the file `out`. A FIFO, a device or any other file that is not a
     regular one is written directly: a file renamed over it would replace it (as root, over
     /dev/null). Anything else is written to a unique temporary in its folder, created exclusively
-    (no link followed), given the permissions a new file gets, and renamed over `out`, so that no
-    half-written file is left under its name; the temporary is removed on failure. An OSError
-    becomes PlotError "cannot write the WHAT OUT: REASON"."""
+    (no link followed) and written through that descriptor, given the permissions a new file
+    gets, and renamed over `out`, so that no half-written file is left under its name; the
+    temporary is removed on failure. An OSError becomes PlotError "cannot write the WHAT OUT:
+    REASON"."""
     try:
         try:
             existing = os.stat(out)
         except FileNotFoundError:
             existing = None
         if existing is not None and not stat.S_ISREG(existing.st_mode):
-            write(out)
+            with open(out, "wb") as f:
+                f.write(data)
             return
         fd, tmp = tempfile.mkstemp(dir=os.path.dirname(out) or ".",
                                    prefix="." + os.path.basename(out) + ".")
         try:
-            os.close(fd)
-            umask = os.umask(0)
-            os.umask(umask)
-            os.chmod(tmp, 0o666 & ~umask)
-            write(tmp)
+            with os.fdopen(fd, "wb") as f:
+                umask = os.umask(0)
+                os.umask(umask)
+                os.fchmod(f.fileno(), 0o666 & ~umask)
+                f.write(data)
             os.replace(tmp, out)
         except BaseException:
             try:
@@ -375,11 +377,7 @@ def save(fig, out, fmt=None):
         fig.savefig(buf, dpi=110, format=kind)
     finally:
         plt.close(fig)
-
-    def write(path):
-        with open(path, "wb") as f:
-            f.write(buf.getvalue())
-    write_output(out, write, "figure")
+    write_output(out, buf.getvalue(), "figure")
 
 
 def plot(path, out, title=None, fmt=None):

@@ -186,11 +186,7 @@ def _write(out, page):
         sys.stdout.write(page)
         sys.stdout.flush()
         return
-
-    def write(path):
-        with open(path, "w", encoding="utf-8") as f:
-            f.write(page)
-    write_output(out, write, "report")
+    write_output(out, page.encode("utf-8"), "report")
 
 
 def _provenance(meta, kind):
