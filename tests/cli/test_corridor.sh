@@ -91,8 +91,15 @@ grep -Eq "closest approach: .* \(max_load, excess \+[0-9.]+%\)" "$work/text" ||
   fail "empty, the excess over the load limit: $(cat "$work/text")"
 "$reentry" corridor "$freeflyer" --vary entry.flight_path_angle --within=1deg:-0.5deg --points 4 \
   --set 'stop.altitude="10000 ft"' >"$work/skips"
-grep -q "closest approach: 0 deg (skip_out): " "$work/skips" && ! grep -q "excess" "$work/skips" ||
-  fail "empty, every value a skip-out: $(cat "$work/skips")"
+# Among skip-outs the closest approach is the deepest pass, the largest entry load: -0.5 deg
+# (0.0101 g; 0 deg's pass peaks at 0.0008 g, and 1 and 0.5 deg cannot be built from an orbit).
+grep -q "closest approach: -0.5 deg (skip_out): 0.010 g (entry)" "$work/skips" &&
+  ! grep -q "excess" "$work/skips" || fail "empty, every value a skip-out: $(cat "$work/skips")"
+"$reentry" corridor "$freeflyer" --vary entry.flight_path_angle --within=1deg:-0.5deg --points 4 \
+  --set 'stop.altitude="10000 ft"' --json >"$work/skips.json"
+check "$work/skips.json" 'j["closest"]["value"] == -0.5 and j["closest"]["entry_max_load_g"] == max(
+  p["entry_max_load_g"] for p in j["scan"] if p["verdict"] == "skip_out")' \
+  "the closest skip-out is the deepest pass"
 
 # Limits by phase (issue 15). The Freeflyer's entry peaks are 2.2-2.9 g over its corridor (2.868 g
 # at -3 deg: the engine's thesis-case value, tests/validation/test_trajectory_thesis_cases.cpp),

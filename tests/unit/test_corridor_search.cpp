@@ -112,6 +112,35 @@ TEST(CorridorSearch, AnEmptyCorridorShowsTheClosestApproach) {
   EXPECT_EQ(r.runs, 40u);
 }
 
+TEST(CorridorSearch, AmongSkipOutsTheClosestApproachIsTheDeepestPass) {
+  // None captured: shallower passes skip out with less load. The deepest pass (the largest entry
+  // load, here at -1.5) is the nearest to capture, although its margin under the load limit is
+  // the smallest (excess closest to 0): a captured run's rule would pick the shallowest, 0.5.
+  std::vector<corridor_point> points;
+  for (const double x : {0.5, -0.5, -1.5, -1.0}) {
+    corridor_point p;
+    p.value = x;
+    p.verdict = corridor_reason::skip_out;
+    p.entry_max_load_g = p.max_load_g = p.judged_load_g = 0.2 * (1.0 - x);  // 0.1 .. 0.5 g
+    p.excess = p.judged_load_g / 4.0 - 1.0;                                 // under a 4 g limit
+    points.push_back(p);
+  }
+  auto closest = closest_approach(points);
+  ASSERT_TRUE(closest);
+  EXPECT_EQ(closest->value, -1.5);
+  // A captured run comes first whatever its excess, and an invalid value last.
+  points.push_back(invalid_point(-3.0, "cannot be built"));
+  corridor_point captured;
+  captured.value = -2.0;
+  captured.verdict = corridor_reason::max_load;
+  captured.excess = 2.0;
+  points.push_back(captured);
+  closest = closest_approach(points);
+  ASSERT_TRUE(closest);
+  EXPECT_EQ(closest->value, -2.0);
+  EXPECT_EQ(closest_approach({invalid_point(1.0, "a"), invalid_point(2.0, "b")})->value, 1.0);
+}
+
 TEST(CorridorSearch, JudgesRunsAgainstTheLimits) {
   trajectory_result run;
   run.end = outcome::stop_altitude;

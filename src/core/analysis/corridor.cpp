@@ -127,9 +127,17 @@ std::optional<corridor_point> closest_approach(const std::vector<corridor_point>
            : p.verdict == corridor_reason::skip_out ? 1
                                                     : 0;
   };
+  // Among captured runs the smallest excess; among skip-outs the deepest pass, whose entry load
+  // is the largest (a skip-out's excess is only its load's margin under the limit, so the
+  // smallest would be the shallowest pass, the farthest from capture).
+  const auto closer = [](const corridor_point& p, const corridor_point& best) {
+    if (p.verdict == corridor_reason::skip_out)
+      return p.entry_max_load_g > best.entry_max_load_g;
+    return p.excess < best.excess;
+  };
   const corridor_point* best = nullptr;
   for (const corridor_point& p : points) {
-    if (!best || rank(p) < rank(*best) || (rank(p) == rank(*best) && p.excess < best->excess))
+    if (!best || rank(p) < rank(*best) || (rank(p) == rank(*best) && closer(p, *best)))
       best = &p;
   }
   if (!best)

@@ -48,7 +48,7 @@ struct corridor_point {
   double value = 0.0;  // in the key's unit
   corridor_reason verdict = corridor_reason::inside;
   // The worst relative excess over the limits given, max(x / limit - 1): <= 0 when every limit
-  // holds. Skip-out and invalid points are ranked by verdict first (closest approach).
+  // holds. Skip-out and invalid points are ranked by verdict first (closest_approach).
   double excess = 0.0;
   std::string outcome;      // the trajectory's outcome (to_string(outcome)), or "invalid"
   std::string message;      // why the scenario is invalid, or the run's end cause
@@ -136,8 +136,9 @@ corridor_result find_corridor(const corridor_evaluator& evaluate, const corridor
 std::optional<corridor_phase_limit> phase_limit_of(const std::vector<corridor_point>& scan,
                                                    const corridor_limits& limits);
 
-// The closest approach among points: the smallest excess among captured valid points, else among
-// skip-out points, else the first invalid point. Empty input gives nullopt.
+// The closest approach among points: the smallest excess among captured valid points, else the
+// skip-out with the deepest pass (the largest entry_max_load_g; the first of equal ones), else the
+// first invalid point. Empty input gives nullopt.
 std::optional<corridor_point> closest_approach(const std::vector<corridor_point>& points);
 
 }  // namespace reentry::analysis
