@@ -117,9 +117,22 @@ temporary_file create_temporary(const std::string& dir, const std::string& name,
                           O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC | O_NOCTTY, 0666);
     if (fd >= 0)
       return {fd, candidate};
-    if (errno != EEXIST && errno != EINTR) {
+    const int error = errno;
+    // In the words of check_output_folder (a report's folder, checked before the work).
+    if (error == ENOENT) {
+      throw input_error(fmt::format(
+          "{}: cannot create the output file: the folder {} does not exist; make it first, or "
+          "give another path",
+          shown_path, dir));
+    }
+    if (error == EACCES) {
+      throw input_error(
+          fmt::format("{}: cannot create the output file: the folder {} is not writable: {}",
+                      shown_path, dir, std::strerror(error)));
+    }
+    if (error != EEXIST && error != EINTR) {
       throw input_error(fmt::format("{}: cannot create the output file (its temporary in {}): {}",
-                                    shown_path, dir, std::strerror(errno)));
+                                    shown_path, dir, std::strerror(error)));
     }
   }
   throw input_error(

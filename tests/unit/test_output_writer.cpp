@@ -508,8 +508,9 @@ TEST(OutputWriter, AFolderThatCannotBeWrittenLeavesNothing) {
   const std::string target = dir / "read-only" + "/out.csv";
   const auto check = [&] {
     const std::string message = error_of([&] { write_file_atomically(target, "x\n"); });
-    return message.find(target + ": cannot create the output file") != std::string::npos &&
-           message.find("Permission denied") != std::string::npos &&
+    return message.find(target + ": cannot create the output file: the folder " +
+                        dir / "read-only" + " is not writable: Permission denied") !=
+               std::string::npos &&
            names_in(dir.path() / "read-only").empty();
   };
   if (::geteuid() != 0) {
@@ -535,8 +536,10 @@ TEST(OutputWriter, AFolderThatCannotBeWrittenLeavesNothing) {
 
 TEST(OutputWriter, BadPathsAreRefusedBeforeAnythingIsMade) {
   temporary_folder dir;
+  // A missing folder in the words of a report's folder check (io::check_output_folder).
   EXPECT_CONTAINS(error_of([&] { write_file_atomically(dir / "none/out.csv", "x"); }),
-                  "No such file or directory");
+                  dir / "none/out.csv" + ": cannot create the output file: the folder " +
+                      dir / "none" + " does not exist; make it first, or give another path");
   EXPECT_CONTAINS(error_of([&] { write_file_atomically(dir / "a" + std::string("\0b", 2), "x"); }),
                   dir / "a" + "\\0b: the path contains a NUL character");
   EXPECT_THROW(write_file_atomically("", "x"), usage_error);
