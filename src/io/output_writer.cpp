@@ -125,6 +125,7 @@ temporary_file create_temporary(const std::string& dir, const std::string& name,
           "give another path",
           shown_path, dir));
     }
+    // (A folder that cannot be reached was found by output_writer's stat of the target.)
     if (error == EACCES) {
       throw input_error(
           fmt::format("{}: cannot create the output file: the folder {} is not writable: {}",
@@ -177,6 +178,10 @@ output_writer::output_writer(std::string path) : m_path(std::move(path)) {
       // Replaced by a regular file between the two looks: write it as one, below.
       ::close(fd);
     }
+  } else if (errno == EACCES) {
+    // A folder on the way cannot be searched: check_output_folder's words for it.
+    throw input_error(fmt::format("{}: cannot write the file: the folder {} cannot be reached: {}",
+                                  m_path, split(m_path).first, std::strerror(errno)));
   } else if (errno != ENOENT) {
     throw input_error(fmt::format("{}: cannot write the file: {}", m_path, std::strerror(errno)));
   }

@@ -116,7 +116,8 @@ TEST(CorridorSearch, AmongSkipOutsTheClosestApproachIsTheDeepestPass) {
   // None captured: shallower passes skip out with less load. The deepest pass (the largest entry
   // load, here at -1.5) is the nearest to capture, although its margin under the load limit is
   // the smallest (excess closest to 0): a captured run's rule would pick the shallowest, 0.5.
-  std::vector<corridor_point> points;
+  // An invalid value first, and the deepest pass twice (-1.5 and -2.5: the first is kept).
+  std::vector<corridor_point> points{invalid_point(1.0, "cannot be built")};
   for (const double x : {0.5, -0.5, -1.5, -1.0}) {
     corridor_point p;
     p.value = x;
@@ -125,11 +126,17 @@ TEST(CorridorSearch, AmongSkipOutsTheClosestApproachIsTheDeepestPass) {
     p.excess = p.judged_load_g / 4.0 - 1.0;                                 // under a 4 g limit
     points.push_back(p);
   }
+  corridor_point tie = points.back();
+  tie.value = -2.5;
+  tie.entry_max_load_g = points[3].entry_max_load_g;  // -1.5's
+  points.push_back(tie);
   auto closest = closest_approach(points);
   ASSERT_TRUE(closest);
   EXPECT_EQ(closest->value, -1.5);
+  // A load that is not a number does not stay the closest.
+  points[1].entry_max_load_g = std::nan("");
+  EXPECT_EQ(closest_approach(points)->value, -1.5);
   // A captured run comes first whatever its excess, and an invalid value last.
-  points.push_back(invalid_point(-3.0, "cannot be built"));
   corridor_point captured;
   captured.value = -2.0;
   captured.verdict = corridor_reason::max_load;

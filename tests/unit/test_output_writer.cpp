@@ -506,11 +506,18 @@ TEST(OutputWriter, AFolderThatCannotBeWrittenLeavesNothing) {
   fs::create_directory(dir / "read-only");
   ASSERT_EQ(::chmod((dir / "read-only").c_str(), 0555), 0);
   const std::string target = dir / "read-only" + "/out.csv";
+  // And a folder inside one that cannot be searched: not reached, rather than not writable.
+  fs::create_directories(dir / "locked/inner");
+  ASSERT_EQ(::chmod((dir / "locked").c_str(), 0600), 0);
+  const std::string hidden = dir / "locked/inner" + "/out.csv";
   const auto check = [&] {
     const std::string message = error_of([&] { write_file_atomically(target, "x\n"); });
+    const std::string unreached = error_of([&] { write_file_atomically(hidden, "x\n"); });
     return message.find(target + ": cannot create the output file: the folder " +
                         dir / "read-only" + " is not writable: Permission denied") !=
                std::string::npos &&
+           unreached.find(hidden + ": cannot write the file: the folder " + dir / "locked/inner" +
+                          " cannot be reached: Permission denied") != std::string::npos &&
            names_in(dir.path() / "read-only").empty();
   };
   if (::geteuid() != 0) {

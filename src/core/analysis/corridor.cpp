@@ -128,12 +128,13 @@ std::optional<corridor_point> closest_approach(const std::vector<corridor_point>
                                                     : 0;
   };
   // Among captured runs the smallest excess; among skip-outs the deepest pass, whose entry load
-  // is the largest (a skip-out's excess is only its load's margin under the limit, so the
-  // smallest would be the shallowest pass, the farthest from capture).
+  // is the largest. (A skip-out's excess measures its pass against the limits, not how near it
+  // came to capture: a shallower pass has less load and heating, so the smallest excess would be
+  // the farthest from capture.) A value that is not a number never stays the best.
   const auto closer = [](const corridor_point& p, const corridor_point& best) {
     if (p.verdict == corridor_reason::skip_out)
-      return p.entry_max_load_g > best.entry_max_load_g;
-    return p.excess < best.excess;
+      return std::isnan(best.entry_max_load_g) || p.entry_max_load_g > best.entry_max_load_g;
+    return std::isnan(best.excess) || p.excess < best.excess;
   };
   const corridor_point* best = nullptr;
   for (const corridor_point& p : points) {
