@@ -924,6 +924,11 @@ def _corridor_words(c, units):
             built = all(p.get("verdict") != "invalid" for p in c.get("scan", []))
             words += (" None of them is captured: each skips out" +
                       ("" if built else " or cannot be built") + ".")
+            # The closest of them: the deepest pass, the largest entry load (corridor.hpp).
+            if closest.get("entry_max_load_g") is not None:
+                words += (f" The deepest pass, nearest to capture, is at "
+                          f"{number_text(closest['value'])}{unit}: "
+                          f"{number_text(closest['entry_max_load_g'])} g at its entry's peak.")
         elif verdict == "invalid":
             words += f" None of them can be built: {closest.get('message') or ''}"
         elif verdict:

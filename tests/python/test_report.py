@@ -403,7 +403,14 @@ def test_corridor_report_of_an_empty_corridor(cli_json, tmp_path):
     dom = _render(page, tmp_path)
     _check_page(dom)
     words = dom.ids["corridor"]
-    assert words.endswith("None of them is captured: each skips out or cannot be built."), words
+    assert "None of them is captured: each skips out or cannot be built." in words, words
+    # The deepest pass is named, the closest approach of the --json: -0.5 deg at 0.0101 g (the
+    # JSON's own value, tests/cli/test_corridor.sh), the same number in the page's rule.
+    from reentry_plot import number_text
+    assert c["closest"]["value"] == -0.5, c["closest"]
+    assert words.endswith(f"The deepest pass, nearest to capture, is at -0.5 deg: "
+                          f"{number_text(c['closest']['entry_max_load_g'])} g at its entry's "
+                          f"peak."), words
     assert "over it" not in words and "phase-limit" not in dom.ids
 
 
