@@ -130,8 +130,16 @@ def read_table(path):
             if h in words:
                 words[h].append(v)
             else:
-                values[h].append(_number(v, path, n, h))
+                x = _number(v, path, n, h)
+                # (An empty field is an absent value; a written inf or nan is no value at all:
+                # the program never writes one.)
+                if v.strip() and not math.isfinite(x):
+                    raise PlotError(f"{path}:{n}: {h} = {v.strip()!r}: expected a finite number")
+                values[h].append(x)
     rows = len(next(iter(values.values()), []))
+    if not any(values.values()) and not any(words.values()):
+        raise PlotError(f"{path}: a header and no rows; expected at least one row of values "
+                        f"under {', '.join(header[:4])}{', ...' if len(header) > 4 else ''}")
     events = words.pop("event", None) or [""] * rows
     columns = {h: np.array(v, dtype=float) for h, v in values.items()}
     return Table(path, columns, events, legacy=False, text=words)

@@ -71,6 +71,20 @@ def test_plot_errors(cli, tmp_path):
     assert p.returncode == 2 and "cannot read" in p.stderr
     p = cli("plot", FREEFLYER.replace(".toml", ".csv"), "-o", str(tmp_path / "x.gif"), check=False)
     assert p.returncode == 2
+    # A header without rows (a run's CSV cut after its first line, or inside it) was an
+    # IndexError traceback from the ground track's panel; and a written inf was drawn.
+    for name, text in (("header.csv", "time_s,altitude_m,longitude_deg,latitude_deg\n"),
+                       ("cut.csv", "time_s,altitude_m,longitu")):
+        table = tmp_path / name
+        table.write_text(text)
+        p = cli("plot", str(table), "-o", str(tmp_path / "x.png"), check=False)
+        assert p.returncode == 2 and "Traceback" not in p.stderr, p.stderr
+        assert f"{table}: a header and no rows; expected at least one row of values" in p.stderr
+    inf = tmp_path / "inf.csv"
+    inf.write_text("time_s,altitude_m\n0,120000\n1,inf\n")
+    p = cli("plot", str(inf), "-o", str(tmp_path / "x.png"), check=False)
+    assert p.returncode == 2 and f"{inf}:3: altitude_m = 'inf': expected a finite number" in p.stderr
+    assert not (tmp_path / "x.png").exists()
 
 
 def test_compare_against_itself_and_a_shifted_copy(cli, run_csv, tmp_path):
