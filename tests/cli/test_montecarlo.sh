@@ -174,4 +174,25 @@ PY
 check "$work/bare.json" 'j["statistics"]["peak_heat_flux_w_m2"] is None and j["statistics"]["heat_load_j_m2"] is None' \
   "null heat statistics"
 check "$work/bare.json" 'j["statistics"]["peak_load_g"]["max"] > 0' "load statistics"
+# A sample that does not fly has no results (docs/montecarlo.md): with the entry angle spread by
+# 100 deg most draws climb (invalid_input). Its results are empty fields, not zeros, and so are
+# the inputs after the one it failed at (never applied); a flown sample's are all numbers.
+sed 's/"entry.flight_path_angle" = { normal = "0.1 deg" }/"entry.flight_path_angle" = { normal = "100 deg" }/' \
+  "$scenario" >"$work/steep.toml"
+"$reentry" montecarlo "$work/steep.toml" --samples 6 --seed 1 --threads 1 --out "$work/steep.csv" \
+  >/dev/null || fail "the Monte Carlo with invalid samples failed"
+"$py" - "$work/steep.csv" <<'PY' || fail "the rows of samples that did not fly"
+import csv, sys
+rows = list(csv.DictReader(open(sys.argv[1])))
+header = list(rows[0].keys())
+results = header[header.index("outcome") + 1:]
+invalid = [r for r in rows if r["outcome"] == "invalid_input"]
+flown = [r for r in rows if r["outcome"] not in ("invalid_input", "no_entry")]
+assert invalid and flown, [r["outcome"] for r in rows]
+for r in invalid:
+    assert all(r[c] == "" for c in results), r
+    assert r["entry.flight_path_angle_deg"] != "" and r["vehicle.mass_kg"] == "", r
+for r in flown:
+    assert all(r[c] != "" for c in results if c not in ("opening_max_load_g", "touchdown_load_g")), r
+PY
 echo "ok"

@@ -405,7 +405,12 @@ TEST(MonteCarloDispersions, ApplyToTheScenario) {
   EXPECT_EQ(plan.dispersions[3].key, "vehicle.mass");
   // A burn of +500 m/s more (the burn nearly undone) no longer reaches the entry altitude.
   off[1] = 500.0;
-  EXPECT_EQ(apply_dispersions(plan, off).status, sample_status::no_entry);
+  const dispersed_scenario none = apply_dispersions(plan, off);
+  EXPECT_EQ(none.status, sample_status::no_entry);
+  // The burn error drawn, and no value for the dispersions after the check that failed (never
+  // applied: empty fields in the CSV, not zeros).
+  EXPECT_EQ(none.value[1], 500.0);
+  EXPECT_TRUE(std::isnan(none.value[3])) << none.value[3];
 }
 
 // Any dispersible key of the registry disperses through its own setter (issue 16): a canopy's by
@@ -440,6 +445,9 @@ TEST(MonteCarloDispersions, CanopyAndScaleKeys) {
   const dispersed_scenario bad = apply_dispersions(plan, negative);
   EXPECT_EQ(bad.status, sample_status::invalid_input);
   EXPECT_EQ(bad.reason, "aerodynamics.drag_scale: drag_scale must be positive");
+  // (Found by the validation after every draw was applied: each holds its value.)
+  EXPECT_EQ(bad.value[0], 1.0 - 1.5);
+  EXPECT_EQ(bad.value[1], 0.5);  // its offset 0: the nominal 0.5 m2
 }
 
 // The same samples, bit for bit, on one and on two threads, and for a sample run alone.

@@ -145,7 +145,9 @@ dispersed_scenario apply_dispersions(const dispersion_plan& plan, std::span<cons
   out.s = plan.nominal;
   if (plan.onboard && !out.s.guidance.nominal)
     out.s.guidance.nominal = plan.onboard;
-  out.value.assign(plan.dispersions.size(), 0.0);
+  // A value stays NaN (an empty field) until applied: a sample that fails at a dispersion has
+  // no values for the ones after it, rather than zeros it never drew.
+  out.value.assign(plan.dispersions.size(), std::numeric_limits<double>::quiet_NaN());
   scenario& s = out.s;
   const auto fail = [&](sample_status status, std::string reason) {
     out.status = status;

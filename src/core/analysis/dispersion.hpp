@@ -77,8 +77,10 @@ enum class sample_status {
 
 struct dispersed_scenario {
   sample_status status = sample_status::flown;
-  std::string reason;         // for no_entry and invalid_input
-  std::vector<double> value;  // the applied value of each dispersion (SI), in plan order
+  std::string reason;  // for no_entry and invalid_input
+  // The applied value of each dispersion (SI), in plan order; NaN for one not applied (after
+  // the dispersion an invalid or no-entry sample failed at).
+  std::vector<double> value;
   scenario s;
 };
 

@@ -55,17 +55,28 @@ sample_result run_sample(const dispersion_plan& plan, std::uint64_t seed, std::u
   r.inputs = std::move(d.value);
   if (plan.site)
     r.site_miss_m = nan;  // until it lands
-  if (d.status != sample_status::flown) {
-    r.end = d.status == sample_status::no_entry ? sample_outcome::no_entry
-                                                : sample_outcome::invalid_input;
+  // A sample that does not fly has no results: NaN (an empty field), not zeros.
+  const auto not_flown = [&](sample_outcome end) {
+    r.end = end;
+    for (double* x :
+         {&r.peak_load_g, &r.peak_load_altitude_m, &r.peak_load_time_s, &r.entry_max_load_g,
+          &r.entry_max_load_altitude_m, &r.entry_max_load_time_s, &r.opening_max_load_g,
+          &r.touchdown_load_g, &r.peak_heat_flux_w_m2, &r.heat_load_j_m2, &r.end_velocity_m_s,
+          &r.end_inertial_velocity_m_s, &r.end_latitude_rad, &r.end_longitude_rad, &r.downrange_m,
+          &r.guidance_miss_m, &r.guidance_downrange_error_m, &r.guidance_crossrange_error_m,
+          &r.site_miss_m})
+      *x = nan;
     return r;
+  };
+  if (d.status != sample_status::flown) {
+    return not_flown(d.status == sample_status::no_entry ? sample_outcome::no_entry
+                                                         : sample_outcome::invalid_input);
   }
   trajectory_result t;
   try {
     t = run_trajectory(d.s, {.record_samples = false});
   } catch (const input_error&) {
-    r.end = sample_outcome::invalid_input;
-    return r;
+    return not_flown(sample_outcome::invalid_input);
   }
   r.end = sample_outcome_from(t.end);
   if (plan.site && r.landed()) {

@@ -30,7 +30,8 @@ struct sample_result {
   std::uint64_t index = 0;
   std::vector<double> inputs;  // the applied value of each dispersion, SI, in plan order
   sample_outcome end = sample_outcome::stop_altitude;
-  // Zero when the sample did not fly (no_entry, invalid_input).
+  // Every result below is NaN when the sample did not fly (no_entry, invalid_input): none was
+  // computed.
   double peak_load_g = 0.0;  // sensed load at its peak [g0]
   double peak_load_altitude_m = 0.0;
   double peak_load_time_s = 0.0;
