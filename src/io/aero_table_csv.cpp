@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <string>
 #include <utility>
 #include <vector>
@@ -171,7 +172,16 @@ aero_table parse_aero_table_csv(std::string_view text, const std::string& file_n
         out.key_values.push_back(key_si);
         out.lift_coefficient.push_back(cl);
         out.drag_coefficient.push_back(cd);
-        out.bank_rad.push_back(bank_column ? row.si(*bank_column) : 0.0);
+        const double bank = bank_column ? row.si(*bank_column) : 0.0;
+        // The constant aerodynamics.bank_angle's range (scenario/keys.cpp, angle_within(180)):
+        // beyond a half turn a bank is the same roll named another way, or a typo.
+        if (std::abs(bank) > std::numbers::pi * (1.0 + 1e-12)) {
+          throw located_error(row.where(*bank_column),
+                              fmt::format("{} is beyond a half turn; expected a bank angle from "
+                                          "-180 to 180 deg (0: lift up)",
+                                          row.text(*bank_column)));
+        }
+        out.bank_rad.push_back(bank);
         if (first_line == 0)
           first_line = row.line();
         previous_key_text = std::string(key_text);

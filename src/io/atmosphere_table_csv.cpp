@@ -6,7 +6,9 @@
 #include <utility>
 #include <vector>
 
+#include "core/atmosphere/table_atmosphere.hpp"
 #include "core/error.hpp"
+#include "core/number_text.hpp"
 #include "core/units.hpp"
 #include "io/csv_table.hpp"
 #include "io/diagnostics.hpp"
@@ -79,12 +81,25 @@ table_atmosphere parse_atmosphere_table_csv(std::string_view text, const std::st
           throw located_error(row.where(*rho),
                               fmt::format("{} must be greater than 0", row.text(*rho)));
         }
+        if (density_value * rho->spec->to_si > table_atmosphere::max_density_kg_m3) {
+          throw located_error(
+              row.where(*rho),
+              fmt::format("{} is over {} kg/m3 (the density of water); expected an atmosphere's",
+                          row.text(*rho), number_text(table_atmosphere::max_density_kg_m3)));
+        }
         if (temp) {
           const double temperature_value = row.value(*temp);
           if (temperature_value <= 0.0) {
             throw located_error(row.where(*temp),
                                 fmt::format("{} must be greater than 0 (an absolute temperature)",
                                             row.text(*temp)));
+          }
+          if (temperature_value * temp->spec->to_si > table_atmosphere::max_temperature_k) {
+            throw located_error(
+                row.where(*temp),
+                fmt::format("{} is over {} K (ten times the hottest thermosphere); expected an "
+                            "atmosphere's temperature",
+                            row.text(*temp), number_text(table_atmosphere::max_temperature_k)));
           }
           temperature_k.push_back(temperature_value * temp->spec->to_si);
         }

@@ -557,6 +557,21 @@ TEST(AeroTableCsvErrors, WrongNumberOfFields) {
   EXPECT_CONTAINS(parse_error("altitude_m,cl,cd\n0,0\n"), "aero.csv:2: 2 fields");
 }
 
+TEST(AeroTableCsvErrors, BankBeyondAHalfTurn) {
+  // The scalar aerodynamics.bank_angle's range, -180 to 180 deg (scenario/keys.cpp): a row of
+  // 1e300 deg flew, and the run ended in a step failure with no word of the table.
+  EXPECT_CONTAINS(parse_error("altitude_m,cl,cd,bank_deg\n0,0.3,1,0\n1000,0.3,1,1e300\n"),
+                  "aero.csv:3: bank_deg: 1e300 is beyond a half turn; expected a bank angle from "
+                  "-180 to 180 deg (0: lift up)");
+  EXPECT_CONTAINS(parse_error("altitude_m,cl,cd,bank_rad\n0,0.3,1,-3.2\n1000,0.3,1,0\n"),
+                  "aero.csv:2: bank_rad: -3.2 is beyond a half turn");
+  // A half turn itself is a bank (lift down), in degrees and in radians.
+  EXPECT_EQ(parse("altitude_m,cl,cd,bank_deg\n0,0.3,1,-180\n1000,0.3,1,180\n").bank_rad.size(), 2u);
+  EXPECT_EQ(
+      parse("altitude_m,cl,cd,bank_rad\n0,0.3,1,3.14159265358979\n1000,0.3,1,0\n").bank_rad.size(),
+      2u);
+}
+
 TEST(AeroTableCsvErrors, NegativeDrag) {
   EXPECT_CONTAINS(parse_error("altitude_m,cl,cd\n0,0,1\n1000,0.1,-0.05\n"),
                   "aero.csv:3: cd: -0.05 is negative; expected a drag coefficient >= 0");

@@ -209,6 +209,34 @@ TEST(TableAtmosphereErrors, TemperaturesPositive) {
                   "temperature_k[1] = -3 must be a finite number greater than 0");
 }
 
+TEST(TableAtmosphereErrors, ValuesNoAtmosphereHolds) {
+  // A temperature of 1e308 K gave a speed of sound of inf (sqrt(gamma R T) overflows in R T); a
+  // density of 1e308 an extrapolation that overflowed inside the table. The limits:
+  // table_atmosphere.hpp (water's density; ten times the hottest thermosphere).
+  EXPECT_CONTAINS(error_of([] {
+                    table_atmosphere({0.0, 1.0}, {1.2, 1.0}, {288.0, 1e308});
+                  }),
+                  "temperature_k[1] = 1e+308 is over 20000 K");
+  EXPECT_CONTAINS(error_of([] {
+                    table_atmosphere({0.0, 1.0}, {1e308, 1.0});
+                  }),
+                  "density_kg_m3[0] = 1e+308 is over 1000 kg/m3");
+  // At the limits themselves the table holds, and its speed of sound is finite.
+  const table_atmosphere hot({0.0, 1.0}, {1000.0, 1.0}, {288.0, 20000.0});
+  EXPECT_TRUE(std::isfinite(*hot.sample(1.0).speed_of_sound_m_s));
+  EXPECT_CONTAINS(error_of([] {
+                    (void)io::parse_atmosphere_table_csv(
+                        "altitude_km,density_kg_m3,temperature_k\n0,1.2,288\n10,1,1e308\n",
+                        "t.csv");
+                  }),
+                  "t.csv:3: temperature_k: 1e308 is over 20000 K");
+  EXPECT_CONTAINS(error_of([] {
+                    (void)io::parse_atmosphere_table_csv(
+                        "altitude_km,density_kg_m3\n0,1e308\n10,1e-308\n", "t.csv");
+                  }),
+                  "t.csv:2: density_kg_m3: 1e308 is over 1000 kg/m3");
+}
+
 TEST(TableAtmosphereErrors, NanAltitudeIsRefused) {
   const table_atmosphere table({0.0, 1.0}, {1.0, 0.5});
   EXPECT_CONTAINS(error_of([&] { (void)table.sample(nan); }), "altitude is NaN");

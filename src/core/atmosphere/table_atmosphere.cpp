@@ -40,9 +40,16 @@ void validate(const std::vector<double>& altitude_m, const std::vector<double>& 
     if (!std::isfinite(density_kg_m3[i]) || density_kg_m3[i] <= 0.0)
       reject(element("density_kg_m3", i, density_kg_m3[i]) +
              " must be a finite number greater than 0");
+    if (density_kg_m3[i] > table_atmosphere::max_density_kg_m3)
+      reject(element("density_kg_m3", i, density_kg_m3[i]) + " is over " +
+             number_text(table_atmosphere::max_density_kg_m3) + " kg/m3 (the density of water)");
     if (!temperature_k.empty() && (!std::isfinite(temperature_k[i]) || temperature_k[i] <= 0.0))
       reject(element("temperature_k", i, temperature_k[i]) +
              " must be a finite number greater than 0 (an absolute temperature)");
+    if (!temperature_k.empty() && temperature_k[i] > table_atmosphere::max_temperature_k)
+      reject(element("temperature_k", i, temperature_k[i]) + " is over " +
+             number_text(table_atmosphere::max_temperature_k) +
+             " K (ten times the hottest thermosphere)");
   }
 }
 

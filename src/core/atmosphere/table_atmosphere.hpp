@@ -35,9 +35,18 @@ class table_atmosphere final : public atmosphere_model {
   // sound C_s = sqrt(gamma R* T / M0).
   static constexpr double heat_capacity_ratio = 1.4;
 
+  // The largest values a row may hold, so that every quantity derived from them (pressure, the
+  // speed of sound, a dynamic pressure, an extrapolation) stays a finite double: a density of
+  // liquid water (no atmosphere is denser: Venus's surface has 65 kg/m3) and ten times the
+  // hottest thermosphere (about 2,000 K at solar maximum; US Standard Atmosphere 1976, Table I,
+  // 1,000 K at 1000 km).
+  static constexpr double max_density_kg_m3 = 1000.0;
+  static constexpr double max_temperature_k = 20000.0;
+
   // Throws input_error, naming the row index and the value, unless: at least 2 rows; the vectors
   // have the same length (temperature_k may be empty: the table has no temperature); altitudes
-  // finite and strictly increasing; densities finite and > 0; temperatures finite and > 0.
+  // finite and strictly increasing; densities finite, > 0 and at most max_density_kg_m3;
+  // temperatures finite, > 0 and at most max_temperature_k.
   table_atmosphere(std::vector<double> altitude_m, std::vector<double> density_kg_m3,
                    std::vector<double> temperature_k = {});
 
