@@ -456,6 +456,12 @@ TEST(ScenarioErrors, OutOfRangeValues) {
   // The example of STYLE.md 4, word for word.
   EXPECT_EQ(parse_error(with(minimal, "\"1000 kg\"", "\"-3 kg\"")),
             "scenario.toml:7: [vehicle] mass = \"-3 kg\": mass must be positive");
+  // A positive mass too small for the loads to stay finite (they go as 1/m: 1e-300 kg gave an
+  // infinite one), and the smallest allowed, a gram.
+  EXPECT_EQ(parse_error(with(minimal, "\"1000 kg\"", "\"1e-300 kg\"")),
+            "scenario.toml:7: [vehicle] mass = \"1e-300 kg\": mass must be within [0.001, "
+            "10000000] kg");
+  EXPECT_EQ(parse(with(minimal, "\"1000 kg\"", "\"1 g\"")).vehicle.mass_kg, 1e-3);
   EXPECT_EQ(parse_error(with(minimal, "\"3 m2\"", "\"0 m2\"")),
             "scenario.toml:8: [vehicle] reference_area = \"0 m2\": reference_area must be "
             "positive");
@@ -474,8 +480,12 @@ TEST(ScenarioErrors, OutOfRangeValues) {
   EXPECT_EQ(parse_error(minimal + "[integrator]\nrelative_tolerance = 1e-16\n"),
             "scenario.toml:13: [integrator] relative_tolerance = 1e-16: relative_tolerance must "
             "be within [1e-14, 0.1]");
+  // A value <= 0 is first of all not positive; a positive one below the range is told the range.
   EXPECT_CONTAINS(parse_error(minimal + "[output]\nstep = \"0 s\"\n"),
-                  "scenario.toml:13: [output] step = \"0 s\": step must be within [0.0001, "
+                  "scenario.toml:13: [output] step = \"0 s\": step must be positive (the written "
+                  "trajectory's sampling)");
+  EXPECT_CONTAINS(parse_error(minimal + "[output]\nstep = \"1e-5 s\"\n"),
+                  "scenario.toml:13: [output] step = \"1e-5 s\": step must be within [0.0001, "
                   "1000000] s (the written trajectory's sampling)");
   EXPECT_CONTAINS(parse_error(minimal + "[events]\nmach = [5, -1]\n"),
                   "scenario.toml:13: [events] mach, value 2 = -1: a Mach number must be positive");

@@ -952,7 +952,8 @@ std::vector<key_row> make_rows() {
        .dim = d::mass,
        .unit = "kg",
        .example = "1000 kg",
-       .range = positive(1e7),
+       // A gram at least: the loads go as 1/m, and a vehicle of 1e-300 kg gave an infinite one.
+       .range = between(1e-3, 1e7),
        .default_text = "required (or ballistic_coefficient)",
        .description = "the vehicle's mass",
        .sweepable = true,
@@ -1009,7 +1010,8 @@ std::vector<key_row> make_rows() {
        .dim = d::area_density,
        .unit = "kg/m2",
        .example = "300 kg/m2",
-       .range = positive(1e6),
+       // As the mass's: a gram on a square metre (a canopy's cloth weighs about 50 g/m2).
+       .range = between(1e-3, 1e6),
        .default_text = "none",
        .description = "m / (CD A), given instead of mass, reference_area and drag_coefficient",
        .sweepable = true,
@@ -1577,7 +1579,8 @@ std::vector<key_row> make_rows() {
        .dim = d::length,
        .unit = "m",
        .example = "0.3 m",
-       .range = positive(100.0),
+       // A millimetre at least: the touchdown load goes as 1/d (1e-300 m printed 300 digits).
+       .range = between(1e-3, 100.0),
        .default_text = "none (no touchdown load)",
        .description = "the stroke that takes out the touchdown speed: load v^2 / (2 g0 d) + 1 g",
        .sweepable = true,
@@ -2093,8 +2096,8 @@ std::string range_refusal(const key_row& row, double value) {
   const std::string name(row.name());
   const bool below = r.lower_open ? !(value > r.lower) : !(value >= r.lower);
   std::string text;
-  if (below && r.lower == 0.0 && r.lower_open) {
-    text = name + " must be positive";
+  if (below && ((r.lower == 0.0 && r.lower_open) || (r.lower > 0.0 && value <= 0.0))) {
+    text = name + " must be positive";  // (the first thing wrong with a value <= 0)
   } else if (below && r.lower == 0.0) {
     text = name + " must not be negative";
   } else if (std::isinf(r.lower) || (!below && r.lower == 0.0)) {
