@@ -41,7 +41,9 @@ assert abs(fpa["range"]["lower"] + math.pi / 2) < 2e-12, fpa
 assert abs(fpa["range"]["upper"] - math.pi / 2) < 2e-12, fpa
 assert fpa["sweepable"] and fpa["dispersible"], fpa
 mass = keys["vehicle.mass"]
-assert mass["si_unit"] == "kg" and mass["range"]["lower"] == 0 and mass["range"]["lower_open"]
+# At least a gram (the loads go as 1/m), at most 10^7 kg.
+assert mass["si_unit"] == "kg" and mass["range"]["lower"] == 1e-3 and not mass["range"]["lower_open"]
+assert mass["range"]["upper"] == 1e7, mass
 assert keys["parachute.*.drag_area"]["dispersible"], keys["parachute.*.drag_area"]
 assert keys["aerodynamics.drag_scale"]["sweepable"]
 assert keys["atmosphere.model"]["range"] is None

@@ -22,6 +22,7 @@
 #include "core/atmosphere/table_atmosphere.hpp"
 #include "core/entry/trajectory.hpp"
 #include "core/scenario/models.hpp"
+#include "core/units.hpp"
 #include "io/scenario_file.hpp"
 
 namespace reentry {
@@ -506,6 +507,26 @@ TEST(Parachutes, AMainWaitsForItsDrogue) {
   EXPECT_NEAR(r.parachutes[0].deployed.time_s, 60.0, 1e-9);
   EXPECT_EQ(r.parachutes[1].deployed.time_s, r.parachutes[0].deployed.time_s);
   EXPECT_NE(find_event(r, "release_drogue"), nullptr);
+}
+
+// A lifting capsule flown lift-down (bank 180 deg) is turned toward the vertical from either side:
+// the lift lies in the vertical plane through the velocity, which turns over as the path passes
+// the vertical. Before, the integrator took 10^6 steps of microseconds in the last 0.1 s at
+// 12.6 km and failed on max_steps; the run now ends where the path is vertical, saying why. The
+// reference is geometric: the end's flight-path angle is -90 deg (to 1e-4 deg), Earth-relative.
+TEST(LiftDown, AVerticalPathHeldByTheLiftEndsTheRunThere) {
+  const auto r =
+      run_trajectory(example("ballistic-capsule", {{"aerodynamics.lift_coefficient", "0.3"},
+                                                   {"aerodynamics.bank_angle", "180 deg"}}));
+  EXPECT_EQ(r.end, outcome::step_failure);
+  EXPECT_NE(r.end_cause.find("the flight path turned vertical"), std::string::npos) << r.end_cause;
+  EXPECT_NEAR(r.final_state.flight_path_angle_rad / units::deg, -90.0, 1e-4);
+  EXPECT_LT(r.steps + r.rejected_steps, 2000u);  // (10^6 before: max_steps)
+  EXPECT_GT(r.final_state.altitude_m, 10e3);     // above the stop altitude: ended by the check
+  // Lift up instead (bank 0) never turns vertical: the run reaches its stop altitude.
+  const auto up =
+      run_trajectory(example("ballistic-capsule", {{"aerodynamics.lift_coefficient", "0.3"}}));
+  EXPECT_NE(up.end, outcome::step_failure) << up.end_cause;
 }
 
 }  // namespace

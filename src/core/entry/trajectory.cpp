@@ -262,6 +262,9 @@ class engine {
   double m_lean_t[3] = {0, 0, 0}, m_lean_load[3] = {0, 0, 0};
   int m_lean_count = 0;
   bool m_lean_exited = false;  // out of the atmosphere once: the pass whose peak counts is over
+  // Consecutive steps held at a vertical flight path (held_vertical).
+  std::size_t m_vertical_steps = 0;
+  [[nodiscard]] bool held_vertical(const rk& stepper);
   // One kind of peak event (load_peak, heat_flux_peak) and its prominence rule: the value at
   // every point the peak search has seen (step ends, the value before a breakpoint, events, the
   // peaks themselves), by time; and the events not yet known to stand out, with the lowest value
@@ -1362,6 +1365,32 @@ void engine::lean_peak(double t, double load_g) {
   }
 }
 
+// A lifting vehicle whose bank pulls it down (beyond 90 deg) is turned toward a vertical flight
+// path from either side of it: the lift is in the vertical plane through the velocity, which
+// turns over as the path passes the vertical, so the path is held there while the integrator
+// takes steps of microseconds across the turn-over (a capsule flown lift-down took 10^6 steps in
+// 0.1 s at 12.6 km, then failed on max_steps). Such a run ends at the 100th step in a row that is
+// both tiny (under 1e-6 of the time) and within 1e-6 rad of the vertical, Earth-relative: a step
+// of a smooth flight is never that short for long, nor a path that close to vertical.
+bool engine::held_vertical(const rk& stepper) {
+  const double t = stepper.t();
+  if (!(std::abs(stepper.last_step_size()) < 1e-6 * std::max(1.0, std::abs(t)))) {
+    m_vertical_steps = 0;
+    return false;
+  }
+  const entry_state& y = stepper.y();
+  const vec3 r{y[0], y[1], y[2]};
+  const vec3 v = vec3{y[3], y[4], y[5]} - cross(m_dyn.omega(), r);
+  const double speed = norm(v);
+  const vec3 up = r * (1.0 / norm(r));
+  const double horizontal = norm(v - up * dot(up, v));
+  if (!(speed > 0.0 && horizontal < 1e-6 * speed)) {
+    m_vertical_steps = 0;
+    return false;
+  }
+  return ++m_vertical_steps >= 100;
+}
+
 trajectory_result engine::run() {
   set_initial_state();
   apply_start();
@@ -1450,6 +1479,16 @@ trajectory_result engine::run() {
     }
     const double t0 = stepper.t_previous(), t1 = stepper.t();
     const entry_state y1 = stepper.y();
+    if (held_vertical(stepper)) {
+      count();
+      finish(outcome::step_failure,
+             "the flight path turned vertical and the lift keeps turning it back (the bank is "
+             "measured from the vertical plane, which a vertical path does not have: lift down, "
+             "a bank beyond 90 deg, pulls it into the vertical from every side) at t = " +
+                 number_text(t1) + " s, " + format_m(m_dyn.altitude(y1)) + " altitude",
+             t1, y1);
+      break;
+    }
 
     // Crossings in this step, in time order.
     std::vector<located> found;
