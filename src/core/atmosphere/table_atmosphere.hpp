@@ -38,8 +38,8 @@ class table_atmosphere final : public atmosphere_model {
   // The largest values a row may hold, so that every quantity derived from them (pressure, the
   // speed of sound, a dynamic pressure, an extrapolation) stays a finite double: a density of
   // liquid water (no atmosphere is denser: Venus's surface has 65 kg/m3) and ten times the
-  // hottest thermosphere (about 2,000 K at solar maximum; US Standard Atmosphere 1976, Table I,
-  // 1,000 K at 1000 km).
+  // hottest thermosphere (the U.S. Standard Atmosphere 1976 tends to 1,000 K above 500 km; the
+  // exospheric temperature stays under about 2,000 K even at the most active sun).
   static constexpr double max_density_kg_m3 = 1000.0;
   static constexpr double max_temperature_k = 20000.0;
 
