@@ -54,7 +54,7 @@ int run_orbit(const orbit_cli& o) {
     try {
       rows.push_back(propagator.at(t, frame));
     } catch (const propagation_error& e) {
-      failure = e.what();
+      failure = o.scenario_path + ": [orbit]: " + e.what();  // the orbit that gives no state
       break;
     }
   }

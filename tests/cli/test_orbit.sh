@@ -60,7 +60,9 @@ set +e
 status=$?
 set -e
 [ "$status" -eq 1 ] || { echo "a decayed TLE: exit $status"; exit 1; }
-grep -q "SGP4 gives no state 36000 s after the epoch: .*decayed.*(code 6)" "$work/err.txt"
+# The message names the scenario and its [orbit], then SGP4's reason.
+grep -q "decay.toml: \[orbit\]: SGP4 gives no state 36000 s after the epoch: .*decayed.*(code 6)" \
+  "$work/err.txt" || { echo "a decayed TLE: $(cat "$work/err.txt")"; exit 1; }
 "$py" -c "import json; j = json.load(open('$work/d.json')); assert [r['time_s'] for r in j['rows']] == [0, 3600], j"
 
 # `run` refuses a placed orbit without its [burn], naming the key and the way out.

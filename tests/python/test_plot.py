@@ -85,6 +85,9 @@ def test_plot_errors(cli, tmp_path):
     p = cli("plot", str(inf), "-o", str(tmp_path / "x.png"), check=False)
     assert p.returncode == 2 and f"{inf}:3: altitude_m = 'inf': expected a finite number" in p.stderr
     assert not (tmp_path / "x.png").exists()
+    # compare reads tables the same way: the row is refused, not dropped.
+    p = cli("compare", str(inf), str(inf), "--x", "time", "--y", "altitude", check=False)
+    assert p.returncode == 2 and f"{inf}:3: altitude_m = 'inf': expected a finite number" in p.stderr
 
 
 def test_compare_against_itself_and_a_shifted_copy(cli, run_csv, tmp_path):

@@ -8,6 +8,7 @@
 
 #include "core/analysis/sweep_grid.hpp"
 #include "core/error.hpp"
+#include "support/test_support.hpp"
 
 namespace reentry::analysis {
 namespace {
@@ -42,6 +43,10 @@ TEST(SweepGrid, EqualEndsGiveOneValueAndAZeroStepIsRefused) {
   EXPECT_EQ(axis_values({.from = 5.0, .to = 5.0, .step = 0.0}), std::vector<double>{5.0});
   EXPECT_THROW(axis_values({.from = 0.0, .to = 1.0, .step = 0.0}), input_error);
   EXPECT_THROW(axis_values({.from = 0.0, .to = 1.0, .step = 1e-9}, 1000), input_error);
+  // The message gives the step as it is (it read "STEP 0" in six fixed decimals): 1 / 1e-9
+  // intervals, so 10^9 + 1 values.
+  EXPECT_CONTAINS(error_of([] { (void)axis_values({.from = 0.0, .to = 1.0, .step = 1e-9}, 1000); }),
+                  "STEP 1e-09 makes 1000000001 values from 0 to 1; at most 1000 are allowed");
 }
 
 TEST(SweepGrid, TwoAxesMakeTheFullGridFirstAxisSlowest) {

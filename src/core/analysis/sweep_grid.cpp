@@ -4,24 +4,9 @@
 #include <string>
 
 #include "core/error.hpp"
+#include "core/number_text.hpp"
 
 namespace reentry::analysis {
-namespace {
-
-// Formats a double for messages without <format> or streams (the core does no I/O).
-std::string text(double v) {
-  std::string s = std::to_string(v);
-  if (s.find('.') != std::string::npos) {
-    while (!s.empty() && s.back() == '0')
-      s.pop_back();
-    if (!s.empty() && s.back() == '.')
-      s.pop_back();
-  }
-  return s;
-}
-
-}  // namespace
-
 std::vector<double> axis_values(const sweep_axis& axis, std::size_t max_points) {
   if (!std::isfinite(axis.from) || !std::isfinite(axis.to) || !std::isfinite(axis.step))
     throw input_error("FROM, TO and STEP must be finite numbers");
@@ -39,9 +24,10 @@ std::vector<double> axis_values(const sweep_axis& axis, std::size_t max_points) 
   const bool reaches_to = std::fabs(ratio - whole) <= rounding;
   const double intervals = reaches_to ? whole : std::floor(ratio);
   if (!(intervals + 1.0 <= static_cast<double>(max_points))) {
-    throw input_error("STEP " + text(step) + " makes " + text(intervals + 1.0) + " values from " +
-                      text(axis.from) + " to " + text(axis.to) + "; at most " +
-                      std::to_string(max_points) + " are allowed");
+    // (The shortest text of each number: a step of 1e-9 read "STEP 0" in 6 fixed decimals.)
+    throw input_error("STEP " + number_text(step) + " makes " + number_text(intervals + 1.0) +
+                      " values from " + number_text(axis.from) + " to " + number_text(axis.to) +
+                      "; at most " + std::to_string(max_points) + " are allowed");
   }
   const auto n = static_cast<std::size_t>(intervals);
   std::vector<double> values(n + 1);
