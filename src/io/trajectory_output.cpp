@@ -399,6 +399,16 @@ std::string summary_text(const trajectory_result& r, const scenario& s, bool eng
                         : std::string("not computed (no speed of sound)"),
         prs(p.deployed.dynamic_pressure_pa), p.peak_opening_load_g, p.peak_opening_load_time_s);
   }
+  // A canopy of the scenario that never opened is said so, not left out (its trigger was never
+  // reached, or the one before it never opened: a main waits for its drogue).
+  for (const parachute_settings& c : s.parachutes) {
+    const bool deployed = std::any_of(r.parachutes.begin(), r.parachutes.end(),
+                                      [&](const parachute_event& p) { return p.name == c.name; });
+    if (!deployed) {
+      out += fmt::format("  parachute {:<8} not deployed: the run ended ({}) before it opened\n",
+                         c.name, to_string(r.end));
+    }
+  }
   if (const auto& td = r.touchdown) {
     out += fmt::format(
         "  touchdown          t = {:.2f} s{}, {} ({} vertical; terminal {}), latitude {:.4f} deg, "

@@ -24,6 +24,7 @@
 #include "core/scenario/models.hpp"
 #include "core/units.hpp"
 #include "io/scenario_file.hpp"
+#include "io/trajectory_output.hpp"
 
 namespace reentry {
 namespace {
@@ -507,6 +508,25 @@ TEST(Parachutes, AMainWaitsForItsDrogue) {
   EXPECT_NEAR(r.parachutes[0].deployed.time_s, 60.0, 1e-9);
   EXPECT_EQ(r.parachutes[1].deployed.time_s, r.parachutes[0].deployed.time_s);
   EXPECT_NE(find_event(r, "release_drogue"), nullptr);
+}
+
+TEST(Parachutes, ACanopyThatNeverOpenedIsSaidSo) {
+  // The Soyuz's drogue set to open at -1 km never opens, nor its main, which waits for it: the
+  // summary says so for each rather than leaving them out (a 103.7 m/s touchdown then read as if
+  // the scenario had no canopies). With the stop at 9 km the drogue (10.5 km) opens, the main
+  // (7.5 km) does not.
+  const auto never = example("soyuz-ms11", {{"parachute.drogue.deploy_altitude", "-1 km"}});
+  const std::string text = io::summary_text(run_trajectory(never), never, false);
+  EXPECT_NE(text.find("parachute drogue   not deployed: the run ended (ground) before it opened"),
+            std::string::npos)
+      << text;
+  EXPECT_NE(text.find("parachute main     not deployed: the run ended (ground) before it opened"),
+            std::string::npos);
+  const auto high = example("soyuz-ms11", {{"stop.altitude", "9 km"}});
+  const std::string stopped = io::summary_text(run_trajectory(high), high, false);
+  EXPECT_NE(stopped.find("parachute drogue   deployed t = "), std::string::npos) << stopped;
+  EXPECT_NE(stopped.find("parachute main     not deployed: the run ended (stop_altitude)"),
+            std::string::npos);
 }
 
 // A lifting capsule flown lift-down (bank 180 deg) is turned toward the vertical from either side:
